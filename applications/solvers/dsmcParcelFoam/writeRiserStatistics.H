@@ -9,17 +9,9 @@
         gSum(alphac.primitiveField()*(Uc.primitiveField() & flowDirection)*V)
        /gSum(alphac.primitiveField()*V);
 
-    scalar parcelMass = 0;
-    scalar parcelMomentum = 0;
-    for (const basicSpinningParcel& parcel : cloud)
-    {
-        const scalar m = parcel.nParticle()*parcel.mass();
-        parcelMass += m;
-        parcelMomentum += m*(parcel.U() & flowDirection);
-    }
-    reduce(parcelMass, sumOp<scalar>());
-    reduce(parcelMomentum, sumOp<scalar>());
-    const scalar particleMeanU = parcelMomentum/max(parcelMass, VSMALL);
+    // parcelMass, parcelMomentum: summed in conserveDragMomentum.H
+    const scalar particleMeanU =
+        (parcelMomentum & flowDirection)/max(parcelMass, VSMALL);
 
     // Variance of the cell solid fraction normalised by its Poisson value
     // alphap_mean^2/Nmean (Nmean parcels per cell, each of equal volume)

@@ -69,8 +69,30 @@ void Foam::SpinningCloud<CloudType>::checkParcels() const
 
 
 template<class CloudType>
+void Foam::SpinningCloud<CloudType>::sumCells
+(
+    scalarField& volume,
+    scalarField& mass
+) const
+{
+    volume.setSize(this->mesh().nCells());
+    mass.setSize(this->mesh().nCells());
+    volume = Zero;
+    mass = Zero;
+
+    for (const parcelType& p : *this)
+    {
+        const label celli = p.cell();
+        volume[celli] += p.nParticle()*p.volume();
+        mass[celli] += p.nParticle()*p.mass();
+    }
+}
+
+
+template<class CloudType>
 void Foam::SpinningCloud<CloudType>::cloudReset(SpinningCloud<CloudType>& c)
 {
+    cellSumsValid_ = false;
     CloudType::cloudReset(c);
     torqueModel_.reset(c.torqueModel_.ptr());
 }
@@ -100,8 +122,28 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
             true
         )
     ),
-    tetCache_(nullptr)
+    tetCache_(nullptr),
+    reorderInterval_
+    (
+        this->solution().dict().template getOrDefault<label>
+        (
+            "reorderInterval",
+            20
+        )
+    ),
+    lastReorderIndex_(-1),
+    cellParcelVolume_(),
+    cellParcelMass_(),
+    cellSumsValid_(false)
 {
+    if (reorderInterval_ < 0)
+    {
+        FatalIOErrorInFunction(this->solution().dict())
+            << "reorderInterval must be 0 (never) or a positive number of"
+            << " time steps, not " << reorderInterval_
+            << exit(FatalIOError);
+    }
+
     if (this->solution().active())
     {
         setModels();
@@ -128,7 +170,12 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     cloudCopyPtr_(nullptr),
     torqueModel_(c.torqueModel_->clone()),
     cacheTetGeometry_(c.cacheTetGeometry_),
-    tetCache_(nullptr)
+    tetCache_(nullptr),
+    reorderInterval_(c.reorderInterval_),
+    lastReorderIndex_(c.lastReorderIndex_),
+    cellParcelVolume_(),
+    cellParcelMass_(),
+    cellSumsValid_(false)
 {}
 
 
@@ -144,11 +191,72 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
     cacheTetGeometry_(c.cacheTetGeometry_),
-    tetCache_(nullptr)
+    tetCache_(nullptr),
+    reorderInterval_(c.reorderInterval_),
+    lastReorderIndex_(c.lastReorderIndex_),
+    cellParcelVolume_(),
+    cellParcelMass_(),
+    cellSumsValid_(false)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::tmp<Foam::volScalarField>
+Foam::SpinningCloud<CloudType>::theta() const
+{
+    tmp<volScalarField> ttheta
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                this->name() + ":theta",
+                this->db().time().timeName(),
+                this->db(),
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            this->mesh(),
+            dimensionedScalar(dimless, Zero),
+            extrapolatedCalculatedFvPatchScalarField::typeName
+        )
+    );
+    volScalarField& theta = ttheta.ref();
+
+    if (cellSumsValid_)
+    {
+        theta.primitiveFieldRef() = cellParcelVolume_;
+    }
+    else
+    {
+        scalarField mass;
+        sumCells(theta.primitiveFieldRef(), mass);
+    }
+
+    theta.primitiveFieldRef() /= this->mesh().V();
+    theta.correctBoundaryConditions();
+
+    return ttheta;
+}
+
+
+template<class CloudType>
+Foam::tmp<Foam::scalarField> Foam::SpinningCloud<CloudType>::cellMass() const
+{
+    if (cellSumsValid_)
+    {
+        return tmp<scalarField>::New(cellParcelMass_);
+    }
+
+    scalarField volume;
+    tmp<scalarField> tmass(new scalarField);
+    sumCells(volume, tmass.ref());
+    return tmass;
+}
+
 
 template<class CloudType>
 void Foam::SpinningCloud<CloudType>::storeState()
@@ -206,6 +314,23 @@ void Foam::SpinningCloud<CloudType>::motion
             << endl;
     }
 
+    const label timeIndex = this->db().time().timeIndex();
+    if
+    (
+        reorderInterval_ > 0
+     && (
+            lastReorderIndex_ < 0
+         || timeIndex - lastReorderIndex_ >= reorderInterval_
+        )
+    )
+    {
+        reorderParcelsByCell(*this, mesh.nCells());
+        this->updateCellOccupancy();
+        lastReorderIndex_ = timeIndex;
+    }
+
+    cellSumsValid_ = false;
+
     torqueModel_->cacheFields(true);
     CloudType::motion(cloud, td);
     torqueModel_->cacheFields(false);
@@ -216,7 +341,14 @@ template<class CloudType>
 void Foam::SpinningCloud<CloudType>::info()
 {
     // KinematicCloud::info with its four sums over the parcels (and the
-    // rotational energy) taken in one pass; each sum in the same order
+    // rotational energy) taken in one pass; each sum in the same order.
+    // The same pass sums the volume and mass per cell (theta, cellMass).
+    const label nCells = this->mesh().nCells();
+    cellParcelVolume_.setSize(nCells);
+    cellParcelMass_.setSize(nCells);
+    cellParcelVolume_ = Zero;
+    cellParcelMass_ = Zero;
+
     scalar massInSystem = 0;
     vector linearMomentum(Zero);
     scalar totalParticlePerParcel = 0;
@@ -227,6 +359,10 @@ void Foam::SpinningCloud<CloudType>::info()
     {
         const scalar np = p.nParticle();
         const scalar m = p.mass();
+        const label celli = p.cell();
+
+        cellParcelVolume_[celli] += np*p.volume();
+        cellParcelMass_[celli] += np*m;
 
         massInSystem += np*m;
         linearMomentum += np*m*p.U();
@@ -235,6 +371,8 @@ void Foam::SpinningCloud<CloudType>::info()
         rotationalKineticEnergy +=
             0.5*np*p.momentOfInertia()*magSqr(p.omega());
     }
+
+    cellSumsValid_ = true;
 
     reduce(massInSystem, sumOp<scalar>());
     reduce(linearMomentum, sumOp<vector>());

@@ -28,6 +28,7 @@ SourceFiles
 #include "volFieldsFwd.H"
 #include "ParticleTorqueModel.H"
 #include "stationaryTetCache.H"
+#include "reorderParcelsByCell.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,10 +76,32 @@ private:
         //- Stored tet geometry (built at the first motion on a static mesh)
         autoPtr<stationaryTetCache> tetCache_;
 
+        //- Put the parcels in cell order (list and memory) every this many
+        //  time steps (solution dictionary keyword reorderInterval,
+        //  default 20; 0: never).  See reorderParcelsByCell.H.
+        label reorderInterval_;
+
+        //- Time index of the last reordering (-1: none yet)
+        label lastReorderIndex_;
+
+        //- Per cell: volume and mass of the physical particles, summed in
+        //  the pass over the parcels that info() takes after each
+        //  evolution, so that theta() and cellMass() need no pass of their
+        //  own
+        scalarField cellParcelVolume_;
+        scalarField cellParcelMass_;
+
+        //- Whether those sums are of the parcels as they are now (reset
+        //  when the parcels move)
+        bool cellSumsValid_;
+
 
     // Private Member Functions
 
         SpinningCloud(const SpinningCloud&) = delete;
+
+        //- Sum the physical particles' volume and mass per cell
+        void sumCells(scalarField& volume, scalarField& mass) const;
         void operator=(const SpinningCloud&) = delete;
 
         //- Set the cloud's own sub-models
@@ -149,6 +172,15 @@ public:
             //- Stored tet geometry for the tracking, nullptr when not used
             inline const stationaryTetCache* tetCache() const;
 
+            //- Eq. 16: solid volume fraction per cell, as
+            //  KinematicCloud::theta (same sums in the same order), from
+            //  the sums of the last info() if the parcels have not moved
+            //  since
+            virtual const tmp<volScalarField> theta() const;
+
+            //- Mass of the physical particles in each cell [kg]
+            tmp<scalarField> cellMass() const;
+
             //- Total rotational kinetic energy of the parcels on this
             //  processor (physical particles, nParticle weighted)
             inline scalar rotationalKineticEnergyOfSystem() const;
@@ -174,7 +206,8 @@ public:
 
         // I-O
 
-            //- Print cloud information
+            //- Print cloud information; the same pass over the parcels
+            //  sums their volume and mass per cell
             void info();
 };
 

@@ -242,7 +242,7 @@ bool Foam::SpinningParcel<ParcelType>::move
 
         if (p.active())
         {
-            if (!tetCache || !tetCache->trackInTet(p, f*s - d, f))
+            if (!tetCache || !tetCache->trackToFace(p, f*s - d, f))
             {
                 p.trackToFace(f*s - d, f);
             }
