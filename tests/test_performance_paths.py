@@ -69,3 +69,58 @@ def test_stored_tet_geometry_matches_general_tracking(tmp_path):
     report("stored tet geometry vs general tracking", max(errors.values()), a.wall_time,
            general_wall=b.wall_time, **errors)
     assert max(errors.values()) < 1e-10
+
+
+def _by_orig_id(case, time_name):
+    """Positions, cells, U and omega of the written parcels, sorted by origId."""
+    xyz, cells = _positions(case, time_name)
+    order = np.argsort(read_lagrangian(case, time_name, "origId"))
+    fields = {f: read_lagrangian(case, time_name, f)[order] for f in ("U", "omega")}
+    return xyz[order], cells[order], fields
+
+
+def test_parcel_reordering_changes_only_round_off(tmp_path):
+    """Parcels put in cell order (list and memory) every step, every 20
+    steps (default) or never: the same parcels end in the same cells with
+    the same state to round-off (only the order of the cell sums differs).
+    All seed forces and the torque, no collisions (their pairing follows
+    the list order, so they would differ statistically, not at round-off).
+    """
+    params = RiserParameters(
+        ny=10, nz=10, parcels=3000, width=0.025, height=0.03125, end_time=float(END),
+        write_interval=float(END), delta_t=2e-4, fluctuation_velocity=0.3,
+        forces=SEED_FORCES, torque_model="viscousTorque", collision_model="none",
+    )
+    cases = {name: tmp_path / name for name in ("never", "every", "default")}
+    write_riser_case(cases["never"], params)
+    with FoamFile(cases["never"] / "system" / "controlDict") as cd:
+        cd["adjustTimeStep"] = False
+        cd["writeFormat"] = "ascii"
+        cd["writePrecision"] = 17
+    for name in ("every", "default"):
+        shutil.copytree(cases["never"], cases[name])
+    for name, interval in (("never", 0), ("every", 1)):
+        with FoamFile(cases[name] / "constant" / "cloudProperties") as cp:
+            cp["solution", "reorderInterval"] = interval
+
+    runs = {name: run_foam(case, "dsmcParcelFoam", timeout=600) for name, case in cases.items()}
+
+    # Written in list order: random cells without reordering (as created),
+    # nearly in cell order with it (reordered at the last step's start,
+    # 100 steps = a multiple of 20)
+    def descents(name):
+        return np.mean(np.diff(_positions(cases[name], END)[1]) < 0)
+
+    assert descents("never") > 0.3
+    assert descents("every") < 0.05 and descents("default") < 0.05
+
+    ref_xyz, ref_cells, ref_fields = _by_orig_id(cases["never"], END)
+    for name in ("every", "default"):
+        xyz, cells, fields = _by_orig_id(cases[name], END)
+        np.testing.assert_array_equal(cells, ref_cells)
+        errors = {"position": np.abs(xyz - ref_xyz).max() / params.height}
+        for field, ref in ref_fields.items():
+            errors[field] = np.abs(fields[field] - ref).max() / max(np.abs(ref).max(), 1e-300)
+        report(f"reordering {name} vs never", max(errors.values()), runs[name].wall_time,
+               never_wall=runs["never"].wall_time, **errors)
+        assert max(errors.values()) < 1e-10

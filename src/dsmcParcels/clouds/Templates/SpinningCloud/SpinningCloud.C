@@ -132,6 +132,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
         )
     ),
     lastReorderIndex_(-1),
+    reorderAfterWrite_(false),
     cellParcelVolume_(),
     cellParcelMass_(),
     cellSumsValid_(false)
@@ -173,6 +174,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     tetCache_(nullptr),
     reorderInterval_(c.reorderInterval_),
     lastReorderIndex_(c.lastReorderIndex_),
+    reorderAfterWrite_(c.reorderAfterWrite_),
     cellParcelVolume_(),
     cellParcelMass_(),
     cellSumsValid_(false)
@@ -194,6 +196,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     tetCache_(nullptr),
     reorderInterval_(c.reorderInterval_),
     lastReorderIndex_(c.lastReorderIndex_),
+    reorderAfterWrite_(c.reorderAfterWrite_),
     cellParcelVolume_(),
     cellParcelMass_(),
     cellSumsValid_(false)
@@ -314,26 +317,210 @@ void Foam::SpinningCloud<CloudType>::motion
             << endl;
     }
 
+    // Parcels in cell order (static meshes): at the first motion of a
+    // run, after each write of the cloud and every reorderInterval time
+    // steps (absolute time indices), so that a restart from any written
+    // time reorders exactly as the continuous run did
+    const bool staticMesh = !mesh.moving() && !mesh.changing();
     const label timeIndex = this->db().time().timeIndex();
     if
     (
         reorderInterval_ > 0
+     && staticMesh
      && (
             lastReorderIndex_ < 0
-         || timeIndex - lastReorderIndex_ >= reorderInterval_
+         || reorderAfterWrite_
+         || timeIndex % reorderInterval_ == 0
         )
     )
     {
         reorderParcelsByCell(*this, mesh.nCells());
         this->updateCellOccupancy();
         lastReorderIndex_ = timeIndex;
+        reorderAfterWrite_ = false;
     }
 
     cellSumsValid_ = false;
 
     torqueModel_->cacheFields(true);
-    CloudType::motion(cloud, td);
+    if (staticMesh)
+    {
+        // KinematicCloud::motion with moveParcels for Cloud::move
+        td.part() = parcelType::trackingData::tpLinearTrack;
+        moveParcels(cloud, td, this->solution().trackTime());
+        this->updateCellOccupancy();
+    }
+    else
+    {
+        CloudType::motion(cloud, td);
+    }
     torqueModel_->cacheFields(false);
+}
+
+
+template<class CloudType>
+template<class TrackCloudType>
+void Foam::SpinningCloud<CloudType>::moveParcels
+(
+    TrackCloudType& cloud,
+    typename parcelType::trackingData& td,
+    const scalar trackTime
+)
+{
+    // As Cloud::move (v1912), operation for operation on each parcel
+    const polyBoundaryMesh& pbm = this->pMesh().boundaryMesh();
+    const globalMeshData& pData = this->pMesh().globalData();
+    const labelList& procPatches = pData.processorPatches();
+    const labelList& procPatchNeighbours = pData.processorPatchNeighbours();
+    const labelList& neighbourProcs = pData[Pstream::myProcNo()];
+
+    labelList neighbourProcIndices(Pstream::nProcs(), -1);
+    forAll(neighbourProcs, i)
+    {
+        neighbourProcIndices[neighbourProcs[i]] = i;
+    }
+
+    List<IDLList<parcelType>> particleTransferLists(neighbourProcs.size());
+    List<DynamicList<label>> patchIndexTransferLists(neighbourProcs.size());
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+
+    // Parcels received in the last exchange, still to be tracked
+    IDLList<parcelType> received;
+    bool firstPass = true;
+
+    while (true)
+    {
+        particleTransferLists = IDLList<parcelType>();
+        forAll(patchIndexTransferLists, i)
+        {
+            patchIndexTransferLists[i].clear();
+        }
+
+        // The first pass tracks the whole cloud, the later ones only the
+        // parcels just received (Cloud::move loops over the whole cloud
+        // again, where every parcel but those has finished its step)
+        IDLList<parcelType>& tracked =
+            firstPass ? static_cast<IDLList<parcelType>&>(*this) : received;
+
+        for (parcelType& p : tracked)
+        {
+            if (firstPass)
+            {
+                p.stepFraction() = 0;
+            }
+
+            const bool keepParticle = p.move(cloud, td, trackTime);
+
+            if (keepParticle)
+            {
+                if (td.switchProcessor)
+                {
+                    const label patchi = p.patch();
+                    const label n = neighbourProcIndices
+                    [
+                        refCast<const processorPolyPatch>
+                        (
+                            pbm[patchi]
+                        ).neighbProcNo()
+                    ];
+
+                    p.prepareForParallelTransfer();
+
+                    particleTransferLists[n].append(tracked.remove(&p));
+                    patchIndexTransferLists[n].append
+                    (
+                        procPatchNeighbours[patchi]
+                    );
+                }
+            }
+            else
+            {
+                delete tracked.remove(&p);
+            }
+        }
+
+        // Tracked parcels received join the cloud at its end, in the order
+        // Cloud::move would have appended them
+        while (received.size())
+        {
+            this->addParticle(received.removeHead());
+        }
+        firstPass = false;
+
+        if (!Pstream::parRun())
+        {
+            break;
+        }
+
+        pBufs.clear();
+
+        forAll(particleTransferLists, i)
+        {
+            if (particleTransferLists[i].size())
+            {
+                UOPstream particleStream(neighbourProcs[i], pBufs);
+
+                particleStream
+                    << patchIndexTransferLists[i]
+                    << particleTransferLists[i];
+            }
+        }
+
+        labelList allNTrans(Pstream::nProcs());
+        pBufs.finishedSends(allNTrans);
+
+        bool transferred = false;
+        for (const label n : allNTrans)
+        {
+            if (n)
+            {
+                transferred = true;
+                break;
+            }
+        }
+        reduce(transferred, orOp<bool>());
+
+        if (!transferred)
+        {
+            break;
+        }
+
+        for (const label neighbProci : neighbourProcs)
+        {
+            const label nRec = allNTrans[neighbProci];
+
+            if (nRec)
+            {
+                UIPstream particleStream(neighbProci, pBufs);
+
+                labelList receivePatchIndex(particleStream);
+
+                IDLList<parcelType> newParticles
+                (
+                    particleStream,
+                    typename parcelType::iNew(this->pMesh())
+                );
+
+                label pI = 0;
+                for (parcelType& newp : newParticles)
+                {
+                    const label patchi = procPatches[receivePatchIndex[pI++]];
+
+                    newp.correctAfterParallelTransfer(patchi, td);
+
+                    received.append(newParticles.remove(&newp));
+                }
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::SpinningCloud<CloudType>::writeFields() const
+{
+    CloudType::writeFields();
+    reorderAfterWrite_ = true;
 }
 
 

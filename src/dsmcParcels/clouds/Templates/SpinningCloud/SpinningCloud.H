@@ -78,11 +78,15 @@ private:
 
         //- Put the parcels in cell order (list and memory) every this many
         //  time steps (solution dictionary keyword reorderInterval,
-        //  default 20; 0: never).  See reorderParcelsByCell.H.
+        //  default 20; 0: never), on static meshes.  See
+        //  reorderParcelsByCell.H.
         label reorderInterval_;
 
         //- Time index of the last reordering (-1: none yet)
         label lastReorderIndex_;
+
+        //- The cloud was written since the last reordering
+        mutable bool reorderAfterWrite_;
 
         //- Per cell: volume and mass of the physical particles, summed in
         //  the pass over the parcels that info() takes after each
@@ -203,8 +207,24 @@ public:
                 typename parcelType::trackingData& td
             );
 
+            //- Cloud::move on a static mesh with the same result: the
+            //  step fractions are reset in the tracking pass rather than
+            //  in a pass of their own, and after a processor transfer only
+            //  the parcels received are tracked on, not the whole cloud
+            //  again (each pass over the parcels is a trip through memory)
+            template<class TrackCloudType>
+            void moveParcels
+            (
+                TrackCloudType& cloud,
+                typename parcelType::trackingData& td,
+                const scalar trackTime
+            );
+
 
         // I-O
+
+            //- Write the parcel fields (and reorder at the next motion)
+            virtual void writeFields() const;
 
             //- Print cloud information; the same pass over the parcels
             //  sums their volume and mass per cell

@@ -8,7 +8,7 @@ Description
     Puts the parcels of a cloud in cell order, both in the cloud's list and
     in memory: the parcel objects stay where they were allocated and their
     contents are permuted among them (copy construction in place), then the
-    list is relinked in memory order.
+    list is relinked in address order.
 
     Why: a cloud is a linked list of separately allocated parcels.  Parcels
     read or created in random spatial order make every pass over the cloud
@@ -18,11 +18,15 @@ Description
     parcels of a cell share them in cache and the parcels themselves are
     read in address order.  The physics does not depend on the order; only
     the summation order of the cell sums (sources, void fraction) changes,
-    i.e. results change at round-off.
+    i.e. results change at round-off.  The order within a cell follows the
+    list order (stable sort), so it does not depend on where the parcels
+    happen to be in memory: a restart, which reads the parcels in list
+    order, reorders them exactly as the continuous run.
 
-    Memory: one pointer and two labels per parcel while it runs; no second
-    copy of the cloud (the contents move along the permutation's cycles
-    with one temporary parcel).
+    Memory while it runs: one pointer and one label per parcel (two more
+    labels per parcel when the list is not in address order, e.g. after
+    processor transfers); no second copy of the cloud (the contents move
+    along the permutation's cycles with one temporary parcel).
 
     Valid for clouds of a single parcel type (Cloud<ParticleType> holds
     objects of exactly that type), which is what OpenFOAM's clouds are.
@@ -36,6 +40,7 @@ Description
 #include <algorithm>
 #include <functional>
 #include <new>
+#include <numeric>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -43,81 +48,129 @@ Description
 namespace Foam
 {
 
-//- Reorder the parcels of cloud (cell order in list and memory).  Parcels
-//  already in their cell's block keep their relative (memory) order.
-//  Returns the number of parcels whose contents moved.
+//- Reorder the parcels of cloud (cell order in list and memory, stable in
+//  list order).  Returns the number of parcels whose contents moved.
 template<class CloudType>
 label reorderParcelsByCell(CloudType& cloud, const label nCells)
 {
     typedef typename CloudType::particleType parcelType;
 
-    const std::size_t n = cloud.size();
+    const label n = cloud.size();
     if (n < 2)
     {
         return 0;
     }
 
-    // The parcel objects in address order: the slots
-    std::vector<parcelType*> slots;
-    slots.reserve(n);
+    // The parcels in list order
+    std::vector<parcelType*> parcels;
+    parcels.reserve(n);
+    bool addressOrder = true;
     for (parcelType& p : cloud)
     {
-        slots.push_back(&p);
-    }
-    std::sort(slots.begin(), slots.end(), std::less<parcelType*>());
-
-    // Counting sort by cell (stable in address order): dest[r] = slot the
-    // contents of slot r go to
-    std::vector<label> start(nCells + 1, 0);
-    for (const parcelType* p : slots)
-    {
-        ++start[p->cell() + 1];
-    }
-    for (label celli = 0; celli < nCells; ++celli)
-    {
-        start[celli + 1] += start[celli];
+        addressOrder = addressOrder && (parcels.empty() || parcels.back() < &p);
+        parcels.push_back(&p);
     }
 
-    std::vector<label> src(n);
+    // Target position of each parcel: counting sort by cell, stable in
+    // list order
+    std::vector<label> target(n);
+    {
+        std::vector<label> start(nCells + 1, 0);
+        for (const parcelType* p : parcels)
+        {
+            ++start[p->cell() + 1];
+        }
+        for (label celli = 0; celli < nCells; ++celli)
+        {
+            start[celli + 1] += start[celli];
+        }
+        for (label i = 0; i < n; ++i)
+        {
+            target[i] = start[parcels[i]->cell()]++;
+        }
+    }
+
+    // The slots (parcel objects in address order) and, for the parcel at
+    // list position i, its slot
+    if (!addressOrder)
+    {
+        std::vector<label> byAddress(n);
+        std::iota(byAddress.begin(), byAddress.end(), 0);
+        std::sort
+        (
+            byAddress.begin(),
+            byAddress.end(),
+            [&](const label a, const label b)
+            {
+                return std::less<parcelType*>()(parcels[a], parcels[b]);
+            }
+        );
+
+        // Reindex target by slot and the parcels by address
+        std::vector<label> slotTarget(n);
+        std::vector<parcelType*> slots(n);
+        for (label r = 0; r < n; ++r)
+        {
+            slotTarget[r] = target[byAddress[r]];
+            slots[r] = parcels[byAddress[r]];
+        }
+        target.swap(slotTarget);
+        parcels.swap(slots);
+    }
+
+    // Now parcels[r] is the r-th slot and target[r] where its contents go.
+    // Follow the cycles of the permutation, carrying the contents in two
+    // alternating temporaries; target[r] = -1 marks a slot done.
+    alignas(parcelType) unsigned char buffer[2][sizeof(parcelType)];
+    parcelType* temp[2] =
+    {
+        reinterpret_cast<parcelType*>(buffer[0]),
+        reinterpret_cast<parcelType*>(buffer[1])
+    };
+
     label nMoved = 0;
-    for (std::size_t r = 0; r < n; ++r)
+    for (label s = 0; s < n; ++s)
     {
-        const label k = start[slots[r]->cell()]++;
-        src[k] = r;
-        nMoved += (label(r) != k);
-    }
-
-    // Follow the cycles of the permutation: slot k receives the contents
-    // of slot src[k]; src[k] = -1 marks a slot done
-    for (std::size_t s = 0; s < n; ++s)
-    {
-        if (src[s] < 0 || std::size_t(src[s]) == s)
+        if (target[s] < 0 || target[s] == s)
         {
             continue;
         }
 
-        const parcelType held(*slots[s]);
+        label cur = 0;
+        new (temp[cur]) parcelType(*parcels[s]);
+        label k = target[s];
+        target[s] = -1;
 
-        std::size_t k = s;
         while (true)
         {
-            const std::size_t from = src[k];
-            src[k] = -1;
+            ++nMoved;
+            parcelType& slot = *parcels[k];
 
-            slots[k]->~parcelType();
-            if (from == s)
+            if (k != s)
             {
-                new (slots[k]) parcelType(held);
+                // Keep what is displaced for its own target
+                new (temp[1 - cur]) parcelType(slot);
+            }
+
+            slot.~parcelType();
+            new (&slot) parcelType(*temp[cur]);
+            temp[cur]->~parcelType();
+
+            if (k == s)
+            {
                 break;
             }
-            new (slots[k]) parcelType(*slots[from]);
-            k = from;
+
+            cur = 1 - cur;
+            const label next = target[k];
+            target[k] = -1;
+            k = next;
         }
     }
 
     // Relink in slot order; the objects are not freed by this clear
     static_cast<DLListBase&>(cloud).clear();
-    for (parcelType* p : slots)
+    for (parcelType* p : parcels)
     {
         cloud.addParticle(p);
     }

@@ -219,8 +219,19 @@ public:
             static void readFields(CloudType& c);
 
             //- Write
+            //- Write the parcel fields (KinematicParcel's and omega), one
+            //  field in memory at a time
             template<class CloudType>
             static void writeFields(const CloudType& c);
+
+            //- Write one per-parcel field, get(p) its value for parcel p
+            template<class CloudType, class Type, class Get>
+            static void writeField
+            (
+                const CloudType& c,
+                const word& fieldName,
+                const Get& get
+            );
 
             //- Write individual parcel properties to stream
             void writeProperties

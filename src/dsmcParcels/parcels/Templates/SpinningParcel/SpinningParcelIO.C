@@ -5,6 +5,8 @@
 #include "SpinningParcel.H"
 #include "IOstreams.H"
 #include "IOField.H"
+#include "KinematicParcel.H"
+#include <type_traits>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -84,24 +86,55 @@ void Foam::SpinningParcel<ParcelType>::readFields(CloudType& c)
 
 
 template<class ParcelType>
-template<class CloudType>
-void Foam::SpinningParcel<ParcelType>::writeFields(const CloudType& c)
+template<class CloudType, class Type, class Get>
+void Foam::SpinningParcel<ParcelType>::writeField
+(
+    const CloudType& c,
+    const word& fieldName,
+    const Get& get
+)
 {
-    ParcelType::writeFields(c);
-
-    const label np = c.size();
-    const bool valid = np;
-
-    IOField<vector> omega(c.fieldIOobject("omega", IOobject::NO_READ), np);
+    IOField<Type> field(c.fieldIOobject(fieldName, IOobject::NO_READ), c.size());
 
     label i = 0;
     for (const SpinningParcel<ParcelType>& p : c)
     {
-        omega[i] = p.omega();
-        ++i;
+        field[i++] = get(p);
     }
 
-    omega.write(valid);
+    field.write(c.size() != 0);
+}
+
+
+template<class ParcelType>
+template<class CloudType>
+void Foam::SpinningParcel<ParcelType>::writeFields(const CloudType& c)
+{
+    // The files of KinematicParcel::writeFields, written one field at a
+    // time: KinematicParcel holds all ten fields of the cloud in memory at
+    // once (65 MB for 640,000 parcels), which set the run's peak memory
+    static_assert
+    (
+        std::is_same<ParcelType, KinematicParcel<particle>>::value,
+        "SpinningParcel::writeFields writes the fields of"
+        " KinematicParcel<particle>"
+    );
+    typedef SpinningParcel<ParcelType> P;
+
+    particle::writeFields(c);
+
+    writeField<CloudType, label>(c, "active", [](const P& p) { return label(p.active()); });
+    writeField<CloudType, label>(c, "typeId", [](const P& p) { return p.typeId(); });
+    writeField<CloudType, scalar>(c, "nParticle", [](const P& p) { return p.nParticle(); });
+    writeField<CloudType, scalar>(c, "d", [](const P& p) { return p.d(); });
+    writeField<CloudType, scalar>(c, "dTarget", [](const P& p) { return p.dTarget(); });
+    writeField<CloudType, vector>(c, "U", [](const P& p) { return p.U(); });
+    writeField<CloudType, scalar>(c, "rho", [](const P& p) { return p.rho(); });
+    writeField<CloudType, scalar>(c, "age", [](const P& p) { return p.age(); });
+    writeField<CloudType, scalar>(c, "tTurb", [](const P& p) { return p.tTurb(); });
+    writeField<CloudType, vector>(c, "UTurb", [](const P& p) { return p.UTurb(); });
+
+    writeField<CloudType, vector>(c, "omega", [](const P& p) { return p.omega(); });
 }
 
 
