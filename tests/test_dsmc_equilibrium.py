@@ -20,6 +20,17 @@ start of the step), so its expected decay per step is exactly the factor
 (1 - lambda dt): its fitted rate is compared with -ln(1 - lambda dt)/dt.
 NTC processes the collisions of a step sequentially with the updated
 velocities (continuous-time-like) and is compared with lambda itself.
+
+The rate is measured from the step increments: Delta A_k = -lambda dt A_k
+plus a zero-mean collision noise independent from step to step (checked:
+lag-1 correlation of the residuals |r| < 0.15), so the least-squares slope
+of Delta A_k against dt A_k (A_k the start-of-step value for the Euler
+scheme, the step's trapezoid mean for NTC) estimates lambda with an error
+bar from the residuals.  A log-linear fit of A(t) instead is dominated by
+the late, small A where that noise, which accumulates, is largest: with
+40,000 parcels it scattered by 6 % between initial samples.  With 400,000
+parcels the error bar is about 1 %, and the 5 % tolerance is the 1.6 % of
+the theory above plus more than 3 error bars.
 """
 
 from __future__ import annotations
@@ -46,7 +57,7 @@ def equilibrium_runs(tmp_path_factory):
         specs[("freq", model)] = (case, spec)
         jobs[("freq", model)] = start(case)
         # anisotropy: Txx:Tyy:Tzz = 1.45:0.775:0.775 (x is out of plane)
-        spec = GasSpec(n_parcels=40000, nu0=10.0, e=1.0, model=model, delta_t=0.005, end_time=0.4,
+        spec = GasSpec(n_parcels=400000, nu0=10.0, e=1.0, model=model, delta_t=0.005, end_time=0.4,
                        anisotropy=(1.45, 0.775, 0.775), seed=7)
         case = write_gas_case(root / f"aniso_{model}", spec)
         specs[("aniso", model)] = (case, spec)
@@ -91,16 +102,20 @@ def test_anisotropic_relaxation(equilibrium_runs, model):
     nu = collision_frequency(spec.number_density, spec.d, np.mean(s["T"]))
     lam = 0.8 * nu
     dt = spec.delta_t
-    lam_expected = -math.log(1 - lam * dt) / dt if model == "modifiedNanbu" else lam
-    # fit ln(A/A0) = -lam t over the decay down to 10 % of A0 (and t = 0)
-    mask = A > 0.1 * A0
-    tt = np.concatenate([[0.0], t[mask]])
-    yy = np.concatenate([[0.0], np.log(A[mask] / A0)])
-    slope = np.sum(tt * yy) / np.sum(tt * tt)  # through the exact origin
-    err = -slope / lam_expected - 1
+    # step increments of A (A_0 exact) against dt times A over the step
+    AA = np.concatenate([[A0], A])
+    dA = np.diff(AA)
+    Ak = AA[:-1] if model == "modifiedNanbu" else 0.5 * (AA[1:] + AA[:-1])
+    rate = -np.sum(dA * Ak) / (dt * np.sum(Ak * Ak))
+    residual = dA + rate * dt * Ak
+    rate_sigma = residual.std(ddof=1) / (dt * np.sqrt(np.sum(Ak * Ak)))
+    lag1 = np.corrcoef(residual[1:], residual[:-1])[0, 1]
+    err = rate / lam - 1
     # the two in-plane components relax alike
     sym = np.abs(s["Tyy"] - s["Tzz"]).max() / spec.theta0
     report(f"anisotropic relaxation {model}", abs(err), results[("aniso", model)].wall_time,
-           fitted_rate=-slope, theory=lam_expected, lambda_over_nu=-slope / nu, yz_asym=sym)
+           rate=rate, sigma=rate_sigma, theory=lam, lambda_over_nu=rate / nu, yz_asym=sym, lag1=lag1)
+    assert abs(lag1) < 0.3  # independent increments: the error bar holds
+    assert rate_sigma / lam < 0.015
     assert abs(err) < 0.05
     assert sym < 0.03
