@@ -3,47 +3,43 @@
 // while the parcels were moved with the old one.  Give the parcels of each
 // cell the opposite momentum, shared by mass, so that the momentum the two
 // phases exchange cancels to round-off (Eq. 17); the correction is of the
-// order of dt/tau_p times the gas velocity change of the step.
+// order of dt/tau_p times the gas velocity change of the step.  The cloud
+// gives it at the start of its next tracking pass (no pass of its own), or
+// now when the parcels are written this step.
 //
-// The same pass over the parcels sums their mass and momentum for
-// writeRiserStatistics.H (one pass instead of two).
+// The parcels' mass and momentum after the correction, for
+// writeRiserStatistics.H: the cloud's sums of the step plus the momentum
+// given, sum over cells of cellMass*dUp.
 scalar parcelMass = 0;
 vector parcelMomentum(Zero);
 {
-    const bool conserve =
-        cloud.solution().coupled() && cloud.solution().semiImplicit("U");
+    const parcelSums& sums = cloud.sums();
+    parcelMass = sums.mass;
+    parcelMomentum = sums.momentum;
 
-    // Per cell: the parcels' velocity correction
-    vectorField dUp;
-    if (conserve)
+    if (cloud.solution().coupled() && cloud.solution().semiImplicit("U"))
     {
         const vectorField dUc(Uc.primitiveField() - Uc.oldTime().primitiveField());
         const scalarField& UCoeff = cloud.UCoeff().field();
-        const tmp<scalarField> tcellMass(cloud.cellMass());
-        const scalarField& cellMass = tcellMass();
+        const scalarField& cellMass = sums.cellMass;
 
-        dUp.setSize(mesh.nCells(), Zero);
+        vectorField dUp(mesh.nCells(), Zero);
+        vector momentumGiven(Zero);
         forAll(dUp, celli)
         {
             if (cellMass[celli] > 0)
             {
                 dUp[celli] = (UCoeff[celli]/cellMass[celli])*dUc[celli];
+                momentumGiven += cellMass[celli]*dUp[celli];
             }
         }
+        parcelMomentum += returnReduce(momentumGiven, sumOp<vector>());
+
+        cloud.correctVelocities(dUp);
     }
 
-    for (basicSpinningParcel& parcel : cloud)
+    if (runTime.writeTime())
     {
-        if (conserve)
-        {
-            parcel.U() += dUp[parcel.cell()];
-        }
-
-        const scalar m = parcel.nParticle()*parcel.mass();
-        parcelMass += m;
-        parcelMomentum += m*parcel.U();
+        cloud.applyVelocityCorrection();
     }
-
-    reduce(parcelMass, sumOp<scalar>());
-    reduce(parcelMomentum, sumOp<vector>());
 }

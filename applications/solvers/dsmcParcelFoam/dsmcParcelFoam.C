@@ -68,13 +68,19 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        // OpenFOAM profiling (controlDict profiling { active yes; }):
+        // the solver's stages, beside cloud::solve and the linear solvers
+        addProfiling(gradpProf, "dsmcParcelFoam::gradp");
+
         // Particles see the pressure gradient of the previous step
         gradp = rhoc*(fvc::grad(p) + drivingGradient*flowDirection);
+        endProfiling(gradpProf);
 
         const scalar cloudStart = wallClock.elapsedTime();
         cloud.evolve();
         cloudTime += wallClock.elapsedTime() - cloudStart;
 
+        addProfiling(sourcesProf, "dsmcParcelFoam::voidFractionAndSources");
         #include "updateVoidFraction.H"
         alphacf = fvc::interpolate(alphac);
         alphaPhic = alphacf*phic;
@@ -91,20 +97,28 @@ int main(int argc, char *argv[])
         cloudVolSUSu.primitiveFieldRef() = -cloudSU.source()/mesh.V();
         cloudVolSUSu.correctBoundaryConditions();
         cloudSU.source() = Zero;
+        endProfiling(sourcesProf);
 
-        while (pimple.loop())
         {
-            #include "UcEqn.H"
-
-            while (pimple.correct())
+            addProfiling(gasProf, "dsmcParcelFoam::gas");
+            while (pimple.loop())
             {
-                #include "pEqn.H"
+                #include "UcEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
             }
         }
 
+        addProfiling(parcelSumsProf, "dsmcParcelFoam::conserveDragMomentum");
         #include "conserveDragMomentum.H"
+        endProfiling(parcelSumsProf);
 
+        addProfiling(statsProf, "dsmcParcelFoam::riserStatistics");
         #include "writeRiserStatistics.H"
+        endProfiling(statsProf);
 
         if (runTime.writeTime())
         {

@@ -69,30 +69,23 @@ void Foam::SpinningCloud<CloudType>::checkParcels() const
 
 
 template<class CloudType>
-void Foam::SpinningCloud<CloudType>::sumCells
-(
-    scalarField& volume,
-    scalarField& mass
-) const
+void Foam::SpinningCloud<CloudType>::sumParcels()
 {
-    volume.setSize(this->mesh().nCells());
-    mass.setSize(this->mesh().nCells());
-    volume = Zero;
-    mass = Zero;
-
+    sums_.reset(this->mesh().nCells());
     for (const parcelType& p : *this)
     {
-        const label celli = p.cell();
-        volume[celli] += p.nParticle()*p.volume();
-        mass[celli] += p.nParticle()*p.mass();
+        sums_.add(p);
     }
+    sums_.reduce();
+    sumsValid_ = true;
 }
 
 
 template<class CloudType>
 void Foam::SpinningCloud<CloudType>::cloudReset(SpinningCloud<CloudType>& c)
 {
-    cellSumsValid_ = false;
+    sumsValid_ = false;
+    pendingUCorrection_.clear();
     CloudType::cloudReset(c);
     torqueModel_.reset(c.torqueModel_.ptr());
 }
@@ -133,9 +126,9 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     ),
     lastReorderIndex_(-1),
     reorderAfterWrite_(false),
-    cellParcelVolume_(),
-    cellParcelMass_(),
-    cellSumsValid_(false)
+    sums_(),
+    sumsValid_(false),
+    pendingUCorrection_()
 {
     if (reorderInterval_ < 0)
     {
@@ -175,9 +168,9 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     reorderInterval_(c.reorderInterval_),
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
-    cellParcelVolume_(),
-    cellParcelMass_(),
-    cellSumsValid_(false)
+    sums_(),
+    sumsValid_(false),
+    pendingUCorrection_()
 {}
 
 
@@ -197,9 +190,9 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     reorderInterval_(c.reorderInterval_),
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
-    cellParcelVolume_(),
-    cellParcelMass_(),
-    cellSumsValid_(false)
+    sums_(),
+    sumsValid_(false),
+    pendingUCorrection_()
 {}
 
 
@@ -229,14 +222,16 @@ Foam::SpinningCloud<CloudType>::theta() const
     );
     volScalarField& theta = ttheta.ref();
 
-    if (cellSumsValid_)
+    if (sumsValid_)
     {
-        theta.primitiveFieldRef() = cellParcelVolume_;
+        theta.primitiveFieldRef() = sums_.cellVolume;
     }
     else
     {
-        scalarField mass;
-        sumCells(theta.primitiveFieldRef(), mass);
+        for (const parcelType& p : *this)
+        {
+            theta[p.cell()] += p.nParticle()*p.volume();
+        }
     }
 
     theta.primitiveFieldRef() /= this->mesh().V();
@@ -247,17 +242,42 @@ Foam::SpinningCloud<CloudType>::theta() const
 
 
 template<class CloudType>
-Foam::tmp<Foam::scalarField> Foam::SpinningCloud<CloudType>::cellMass() const
+const Foam::parcelSums& Foam::SpinningCloud<CloudType>::sums()
 {
-    if (cellSumsValid_)
+    if (!sumsValid_)
     {
-        return tmp<scalarField>::New(cellParcelMass_);
+        sumParcels();
     }
+    return sums_;
+}
 
-    scalarField volume;
-    tmp<scalarField> tmass(new scalarField);
-    sumCells(volume, tmass.ref());
-    return tmass;
+
+template<class CloudType>
+void Foam::SpinningCloud<CloudType>::correctVelocities(const vectorField& dUp)
+{
+    if (pendingUCorrection_.empty())
+    {
+        pendingUCorrection_ = dUp;
+    }
+    else
+    {
+        pendingUCorrection_ += dUp;
+    }
+}
+
+
+template<class CloudType>
+void Foam::SpinningCloud<CloudType>::applyVelocityCorrection()
+{
+    if (pendingUCorrection_.size())
+    {
+        for (parcelType& p : *this)
+        {
+            p.U() += pendingUCorrection_[p.cell()];
+        }
+        pendingUCorrection_.clear();
+        sumsValid_ = false;
+    }
 }
 
 
@@ -287,6 +307,13 @@ void Foam::SpinningCloud<CloudType>::evolve()
 {
     if (this->solution().canEvolve())
     {
+        // Parcels injected before the motion must not receive the
+        // pending correction of the cell they are injected in
+        if (this->injectors().size() || this->surfaceFilm().active())
+        {
+            applyVelocityCorrection();
+        }
+
         typename parcelType::trackingData td(*this);
         this->solve(*this, td);
     }
@@ -340,7 +367,7 @@ void Foam::SpinningCloud<CloudType>::motion
         reorderAfterWrite_ = false;
     }
 
-    cellSumsValid_ = false;
+    sumsValid_ = false;
 
     torqueModel_->cacheFields(true);
     if (staticMesh)
@@ -352,6 +379,7 @@ void Foam::SpinningCloud<CloudType>::motion
     }
     else
     {
+        applyVelocityCorrection();
         CloudType::motion(cloud, td);
     }
     torqueModel_->cacheFields(false);
@@ -388,6 +416,19 @@ void Foam::SpinningCloud<CloudType>::moveParcels
     IDLList<parcelType> received;
     bool firstPass = true;
 
+    // The pending velocity correction is given in the first pass, before
+    // each parcel moves out of its cell
+    const vectorField pendingU(std::move(pendingUCorrection_));
+    pendingUCorrection_.clear();
+
+    // Nothing changes the parcels after the tracking but a collision
+    // model: without one, the step's sums are taken here
+    const bool sumHere = !this->stochasticCollision().active();
+    if (sumHere)
+    {
+        sums_.reset(this->mesh().nCells());
+    }
+
     while (true)
     {
         particleTransferLists = IDLList<parcelType>();
@@ -407,13 +448,24 @@ void Foam::SpinningCloud<CloudType>::moveParcels
             if (firstPass)
             {
                 p.stepFraction() = 0;
+                if (pendingU.size())
+                {
+                    p.U() += pendingU[p.cell()];
+                }
             }
 
             const bool keepParticle = p.move(cloud, td, trackTime);
 
             if (keepParticle)
             {
-                if (td.switchProcessor)
+                if (!td.switchProcessor)
+                {
+                    if (sumHere)
+                    {
+                        sums_.add(p);
+                    }
+                }
+                else
                 {
                     const label patchi = p.patch();
                     const label n = neighbourProcIndices
@@ -513,6 +565,12 @@ void Foam::SpinningCloud<CloudType>::moveParcels
             }
         }
     }
+
+    if (sumHere)
+    {
+        sums_.reduce();
+        sumsValid_ = true;
+    }
 }
 
 
@@ -527,45 +585,14 @@ void Foam::SpinningCloud<CloudType>::writeFields() const
 template<class CloudType>
 void Foam::SpinningCloud<CloudType>::info()
 {
-    // KinematicCloud::info with its four sums over the parcels (and the
-    // rotational energy) taken in one pass; each sum in the same order.
-    // The same pass sums the volume and mass per cell (theta, cellMass).
-    const label nCells = this->mesh().nCells();
-    cellParcelVolume_.setSize(nCells);
-    cellParcelMass_.setSize(nCells);
-    cellParcelVolume_ = Zero;
-    cellParcelMass_ = Zero;
-
-    scalar massInSystem = 0;
-    vector linearMomentum(Zero);
-    scalar totalParticlePerParcel = 0;
-    scalar linearKineticEnergy = 0;
-    scalar rotationalKineticEnergy = 0;
-
-    for (const parcelType& p : *this)
-    {
-        const scalar np = p.nParticle();
-        const scalar m = p.mass();
-        const label celli = p.cell();
-
-        cellParcelVolume_[celli] += np*p.volume();
-        cellParcelMass_[celli] += np*m;
-
-        massInSystem += np*m;
-        linearMomentum += np*m*p.U();
-        totalParticlePerParcel += np;
-        linearKineticEnergy += np*0.5*m*(p.U() & p.U());
-        rotationalKineticEnergy +=
-            0.5*np*p.momentOfInertia()*magSqr(p.omega());
-    }
-
-    cellSumsValid_ = true;
-
-    reduce(massInSystem, sumOp<scalar>());
-    reduce(linearMomentum, sumOp<vector>());
-    reduce(totalParticlePerParcel, sumOp<scalar>());
-    reduce(linearKineticEnergy, sumOp<scalar>());
-    reduce(rotationalKineticEnergy, sumOp<scalar>());
+    // KinematicCloud::info with its sums over the parcels (and the
+    // rotational energy) taken in the tracking pass or in one pass here
+    const parcelSums& sums = this->sums();
+    const scalar massInSystem = sums.mass;
+    const vector& linearMomentum = sums.momentum;
+    const scalar totalParticlePerParcel = sums.nParticle;
+    const scalar linearKineticEnergy = sums.kineticEnergy;
+    const scalar rotationalKineticEnergy = sums.rotationalEnergy;
 
     const label nTotParcel = returnReduce(this->size(), sumOp<label>());
     const scalar particlePerParcel =

@@ -29,6 +29,7 @@ SourceFiles
 #include "ParticleTorqueModel.H"
 #include "stationaryTetCache.H"
 #include "reorderParcelsByCell.H"
+#include "parcelSums.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -88,24 +89,26 @@ private:
         //- The cloud was written since the last reordering
         mutable bool reorderAfterWrite_;
 
-        //- Per cell: volume and mass of the physical particles, summed in
-        //  the pass over the parcels that info() takes after each
-        //  evolution, so that theta() and cellMass() need no pass of their
-        //  own
-        scalarField cellParcelVolume_;
-        scalarField cellParcelMass_;
+        //- Sums over the parcels of the step (void fraction, cell mass,
+        //  cloud totals): taken in the tracking pass when no collision
+        //  model changes the parcels after it, else in the pass of info()
+        parcelSums sums_;
 
-        //- Whether those sums are of the parcels as they are now (reset
-        //  when the parcels move)
-        bool cellSumsValid_;
+        //- Whether sums_ are of the parcels as they are now (reset when
+        //  the parcels move)
+        bool sumsValid_;
+
+        //- Per cell: a velocity change still to be given to the parcels
+        //  of the cell (empty: none); given in the next tracking pass
+        vectorField pendingUCorrection_;
 
 
     // Private Member Functions
 
         SpinningCloud(const SpinningCloud&) = delete;
 
-        //- Sum the physical particles' volume and mass per cell
-        void sumCells(scalarField& volume, scalarField& mass) const;
+        //- Take sums_ in a pass of its own
+        void sumParcels();
         void operator=(const SpinningCloud&) = delete;
 
         //- Set the cloud's own sub-models
@@ -177,13 +180,12 @@ public:
             inline const stationaryTetCache* tetCache() const;
 
             //- Eq. 16: solid volume fraction per cell, as
-            //  KinematicCloud::theta (same sums in the same order), from
-            //  the sums of the last info() if the parcels have not moved
-            //  since
+            //  KinematicCloud::theta, from the sums of this step
             virtual const tmp<volScalarField> theta() const;
 
-            //- Mass of the physical particles in each cell [kg]
-            tmp<scalarField> cellMass() const;
+            //- The sums over the parcels as they are now (cloud totals
+            //  global)
+            const parcelSums& sums();
 
             //- Total rotational kinetic energy of the parcels on this
             //  processor (physical particles, nParticle weighted)
@@ -191,6 +193,15 @@ public:
 
 
         // Cloud evolution functions
+
+            //- Give the parcels of each cell the velocity change dUp[cell]
+            //  at the start of the next tracking pass (no pass of its
+            //  own), or now if applyVelocityCorrection() is called first
+            void correctVelocities(const vectorField& dUp);
+
+            //- Give the parcels a pending velocity correction now (before
+            //  they are written or read outside the cloud)
+            void applyVelocityCorrection();
 
             void storeState();
 
