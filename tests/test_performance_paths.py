@@ -1,10 +1,13 @@
-"""The fast tracking path (stored tet geometry, issue 7) against the general one.
+"""The fast paths of the cloud (issue 7) against the general ones.
 
 The cloud uses the stored tet geometry automatically on a static mesh
-(``cacheTetGeometry`` in the cloud's solution dictionary, default on); with
-it off every track goes through particle::trackToFace.  Same case, all seed
-forces, torque and DSMC collisions, parcels crossing faces and both cyclic
-pairs: the two must agree to round-off.
+(``cacheTetGeometry`` in the cloud's solution dictionary, default on; off:
+every track goes through particle::trackToFace) and calls the seed forces
+directly when every selected force is one (``fastForces``, default on;
+off: ParticleForceList's virtual calls).  Same case, all seed forces,
+torque and DSMC collisions, parcels crossing faces and both cyclic pairs:
+the two must agree to round-off.  Parcels are also put in cell order
+(``reorderInterval``): that changes only the order of the cell sums.
 """
 
 from __future__ import annotations
@@ -29,7 +32,7 @@ def _positions(case, time_name):
     return xyz, cells
 
 
-def test_stored_tet_geometry_matches_general_tracking(tmp_path):
+def test_fast_paths_match_general_ones(tmp_path):
     params = RiserParameters(
         ny=10, nz=10, parcels=3000, width=0.025, height=0.03125, end_time=float(END),
         write_interval=float(END), delta_t=2e-4, fluctuation_velocity=0.3,
@@ -44,10 +47,12 @@ def test_stored_tet_geometry_matches_general_tracking(tmp_path):
     shutil.copytree(fast, general)
     with FoamFile(general / "constant" / "cloudProperties") as cp:
         cp["solution", "cacheTetGeometry"] = False
+        cp["solution", "fastForces"] = False
 
     a = run_foam(fast, "dsmcParcelFoam", timeout=600)
     b = run_foam(general, "dsmcParcelFoam", timeout=600)
     assert "stored tet geometry" in a.log and "stored tet geometry" not in b.log
+    assert "forces called directly" in a.log and "through ParticleForceList" in b.log
 
     xa, ca = _positions(fast, END)
     xb, cb = _positions(general, END)
@@ -66,7 +71,7 @@ def test_stored_tet_geometry_matches_general_tracking(tmp_path):
     for field in ("U", "omega"):
         fa, fb = read_lagrangian(fast, END, field), read_lagrangian(general, END, field)
         errors[field] = np.abs(fa - fb).max() / max(np.abs(fb).max(), 1e-300)
-    report("stored tet geometry vs general tracking", max(errors.values()), a.wall_time,
+    report("fast paths (stored tets, direct forces) vs general", max(errors.values()), a.wall_time,
            general_wall=b.wall_time, **errors)
     assert max(errors.values()) < 1e-10
 

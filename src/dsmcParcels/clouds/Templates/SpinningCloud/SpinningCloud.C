@@ -116,6 +116,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
         )
     ),
     tetCache_(nullptr),
+    seedForces_(nullptr),
     reorderInterval_
     (
         this->solution().dict().template getOrDefault<label>
@@ -142,6 +143,21 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     {
         setModels();
 
+        if
+        (
+            this->solution().dict().template getOrDefault<bool>
+            (
+                "fastForces",
+                true
+            )
+        )
+        {
+            seedForces_.reset(SeedForceList<CloudType>::New(this->forces()));
+        }
+        Info<< "    " << cloudName << ": particle forces "
+            << (seedForces_.valid() ? "called directly (seed forces)" : "through ParticleForceList")
+            << endl;
+
         if (readFields)
         {
             parcelType::readFields(*this);
@@ -165,6 +181,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     torqueModel_(c.torqueModel_->clone()),
     cacheTetGeometry_(c.cacheTetGeometry_),
     tetCache_(nullptr),
+    seedForces_(nullptr),
     reorderInterval_(c.reorderInterval_),
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
@@ -187,6 +204,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     torqueModel_(nullptr),
     cacheTetGeometry_(c.cacheTetGeometry_),
     tetCache_(nullptr),
+    seedForces_(nullptr),
     reorderInterval_(c.reorderInterval_),
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),

@@ -30,6 +30,7 @@ SourceFiles
 #include "stationaryTetCache.H"
 #include "reorderParcelsByCell.H"
 #include "parcelSums.H"
+#include "SeedForceList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -76,6 +77,11 @@ private:
 
         //- Stored tet geometry (built at the first motion on a static mesh)
         autoPtr<stationaryTetCache> tetCache_;
+
+        //- The particle forces without virtual dispatch, when all are
+        //  seed forces (solution dictionary keyword fastForces, default
+        //  true; false: ParticleForceList always).  See SeedForceList.H.
+        autoPtr<SeedForceList<CloudType>> seedForces_;
 
         //- Put the parcels in cell order (list and memory) every this many
         //  time steps (solution dictionary keyword reorderInterval,
@@ -178,6 +184,9 @@ public:
 
             //- Stored tet geometry for the tracking, nullptr when not used
             inline const stationaryTetCache* tetCache() const;
+
+            //- The forces without virtual dispatch, nullptr when not used
+            inline const SeedForceList<CloudType>* seedForces() const;
 
             //- Eq. 16: solid volume fraction per cell, as
             //  KinematicCloud::theta, from the sums of this step

@@ -19,6 +19,14 @@ Foam::SpinningCloud<CloudType>::tetCache() const
 
 
 template<class CloudType>
+inline const Foam::SeedForceList<CloudType>*
+Foam::SpinningCloud<CloudType>::seedForces() const
+{
+    return seedForces_.get();
+}
+
+
+template<class CloudType>
 inline Foam::scalar
 Foam::SpinningCloud<CloudType>::rotationalKineticEnergyOfSystem() const
 {

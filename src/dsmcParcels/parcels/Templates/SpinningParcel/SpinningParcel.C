@@ -31,11 +31,24 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
 
     const typename TrackCloudType::forceType& forces = cloud.forces();
 
+    // The seed forces called directly when all forces are seed forces, the
+    // same sums to the bit (SeedForceList.H)
+    const auto* seedForces = cloud.seedForces();
+
     // Eq. 3-7: the implicit (Sp) parts are the drag, the explicit (Su) parts
     // the pressure gradient, lift and weight
-    const forceSuSp Fcp = forces.calcCoupled(p, ttd, dt, mass, Re, mu);
-    const forceSuSp Fncp = forces.calcNonCoupled(p, ttd, dt, mass, Re, mu);
-    const scalar massEff = forces.massEff(p, ttd, mass);
+    const forceSuSp Fcp =
+        seedForces
+      ? seedForces->calcCoupled(p, ttd, dt, mass, Re, mu)
+      : forces.calcCoupled(p, ttd, dt, mass, Re, mu);
+    const forceSuSp Fncp =
+        seedForces
+      ? seedForces->calcNonCoupled(p, ttd, dt, mass, Re, mu)
+      : forces.calcNonCoupled(p, ttd, dt, mass, Re, mu);
+    const scalar massEff =
+        seedForces
+      ? seedForces->massEff(p, ttd, mass)
+      : forces.massEff(p, ttd, mass);
 
     const vector ancp = Fncp.Su()/massEff;
 
@@ -64,7 +77,12 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
         {
             const scalar ReEnd =
                 this->Re(td.rhoc(), this->U_ + dU, td.Uc(), this->d_, mu);
-            return forces.calcCoupled(p, ttd, dt, mass, ReEnd, mu).Sp();
+            return
+            (
+                seedForces
+              ? seedForces->calcCoupled(p, ttd, dt, mass, ReEnd, mu)
+              : forces.calcCoupled(p, ttd, dt, mass, ReEnd, mu)
+            ).Sp();
         };
 
         scalar a = Sp;

@@ -1,0 +1,219 @@
+/*---------------------------------------------------------------------------*\
+  dsmcParcelFoam: gas-solid flows with particle clusters (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+Class
+    Foam::SeedForceList
+
+Description
+    The cloud's particle forces evaluated without virtual dispatch, when
+    every force selected in the cloud's particleForces is one of the seed
+    forces of this library (MorsiAlexanderDrag, totalPressureGradient,
+    MagnusLift, SaffmanLift, weight; Eq. 3-7).
+
+    ParticleForceList::calcCoupled, calcNonCoupled and massEff each loop
+    over all forces with a virtual call per force; each call returns its
+    (Su, Sp) pair through memory, and the reload of that pair stalls (the
+    loops took a sixth of a parcel step on the riser).  Here each force is
+    called by its class name (a direct, inlinable call) in the list's order,
+    and the forces that contribute nothing to a sum (the base class's zero
+    calcCoupled, calcNonCoupled or massAdd, which none of the seed forces
+    overrides but one of the two) are not added.  Adding an exact zero to a
+    sum that starts at +0 leaves it unchanged to the bit, so the results
+    are those of ParticleForceList to the last bit (checked by
+    tests/test_performance_paths.py against fastForces false).
+
+    Valid while the list's calcCoupled/calcNonCoupled flags are on, as they
+    are for KinematicCloud-derived clouds that do not switch them (MPPIC and
+    spray clouds do; the spinning cloud does not).  Any other force in the
+    list: New returns nothing and the cloud uses ParticleForceList.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SeedForceList_H
+#define SeedForceList_H
+
+#include "ParticleForceList.H"
+#include "MorsiAlexanderDragForce.H"
+#include "TotalPressureGradientForce.H"
+#include "MagnusLiftForce.H"
+#include "SaffmanLiftForce.H"
+#include "WeightForce.H"
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType>
+class SeedForceList
+{
+    // Private types
+
+        typedef typename CloudType::parcelType parcelType;
+        typedef typename parcelType::trackingData trackingData;
+
+        typedef MorsiAlexanderDragForce<CloudType> dragType;
+        typedef TotalPressureGradientForce<CloudType> pressureGradientType;
+        typedef MagnusLiftForce<CloudType> magnusType;
+        typedef SaffmanLiftForce<CloudType> saffmanType;
+        typedef WeightForce<CloudType> weightType;
+
+        enum class kind : unsigned char
+        {
+            drag,
+            pressureGradient,
+            magnus,
+            saffman
+        };
+
+        struct coupledForce
+        {
+            kind k;
+            const ParticleForce<CloudType>* force;
+        };
+
+
+    // Private data
+
+        //- The forces with a coupled part, in the list's order
+        std::vector<coupledForce> coupled_;
+
+        //- The forces with a non-coupled part (weight), in the list's order
+        std::vector<const weightType*> nonCoupled_;
+
+
+public:
+
+    //- The fast list for forces, or nullptr if a force is not a seed force
+    static SeedForceList* New(const ParticleForceList<CloudType>& forces)
+    {
+        SeedForceList* list = new SeedForceList;
+
+        forAll(forces, i)
+        {
+            const ParticleForce<CloudType>& f = forces[i];
+
+            if (isType<dragType>(f))
+            {
+                list->coupled_.push_back({kind::drag, &f});
+            }
+            else if (isType<pressureGradientType>(f))
+            {
+                list->coupled_.push_back({kind::pressureGradient, &f});
+            }
+            else if (isType<magnusType>(f))
+            {
+                list->coupled_.push_back({kind::magnus, &f});
+            }
+            else if (isType<saffmanType>(f))
+            {
+                list->coupled_.push_back({kind::saffman, &f});
+            }
+            else if (isType<weightType>(f))
+            {
+                list->nonCoupled_.push_back
+                (
+                    &static_cast<const weightType&>(f)
+                );
+            }
+            else
+            {
+                delete list;
+                return nullptr;
+            }
+        }
+
+        return list;
+    }
+
+
+    // Member Functions
+
+        //- As ParticleForceList::calcCoupled
+        inline forceSuSp calcCoupled
+        (
+            const parcelType& p,
+            const trackingData& td,
+            const scalar dt,
+            const scalar mass,
+            const scalar Re,
+            const scalar muc
+        ) const
+        {
+            forceSuSp value(Zero);
+
+            for (const coupledForce& cf : coupled_)
+            {
+                switch (cf.k)
+                {
+                    case kind::drag:
+                        value +=
+                            static_cast<const dragType&>(*cf.force)
+                           .dragType::calcCoupled(p, td, dt, mass, Re, muc);
+                        break;
+                    case kind::pressureGradient:
+                        value +=
+                            static_cast<const pressureGradientType&>(*cf.force)
+                           .pressureGradientType::calcCoupled
+                            (
+                                p, td, dt, mass, Re, muc
+                            );
+                        break;
+                    case kind::magnus:
+                        value +=
+                            static_cast<const magnusType&>(*cf.force)
+                           .magnusType::calcCoupled(p, td, dt, mass, Re, muc);
+                        break;
+                    case kind::saffman:
+                        value +=
+                            static_cast<const saffmanType&>(*cf.force)
+                           .saffmanType::calcCoupled(p, td, dt, mass, Re, muc);
+                        break;
+                }
+            }
+
+            return value;
+        }
+
+        //- As ParticleForceList::calcNonCoupled
+        inline forceSuSp calcNonCoupled
+        (
+            const parcelType& p,
+            const trackingData& td,
+            const scalar dt,
+            const scalar mass,
+            const scalar Re,
+            const scalar muc
+        ) const
+        {
+            forceSuSp value(Zero);
+
+            for (const weightType* w : nonCoupled_)
+            {
+                value += w->weightType::calcNonCoupled(p, td, dt, mass, Re, muc);
+            }
+
+            return value;
+        }
+
+        //- As ParticleForceList::massEff (no seed force adds mass)
+        inline scalar massEff
+        (
+            const parcelType&,
+            const trackingData&,
+            const scalar mass
+        ) const
+        {
+            return mass;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
