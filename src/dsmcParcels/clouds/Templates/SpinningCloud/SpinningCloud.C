@@ -327,7 +327,12 @@ void Foam::SpinningCloud<CloudType>::evolve()
     {
         // Parcels injected before the motion must not receive the
         // pending correction of the cell they are injected in
-        if (this->injectors().size() || this->surfaceFilm().active())
+        bool injecting = this->surfaceFilm().active();
+        forAll(this->injectors(), i)
+        {
+            injecting = injecting || this->injectors()[i].active();
+        }
+        if (injecting)
         {
             applyVelocityCorrection();
         }
