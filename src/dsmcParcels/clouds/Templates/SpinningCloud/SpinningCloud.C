@@ -122,7 +122,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
         this->solution().dict().template getOrDefault<label>
         (
             "reorderInterval",
-            20
+            50
         )
     ),
     lastReorderIndex_(-1),
