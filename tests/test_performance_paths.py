@@ -85,7 +85,7 @@ def _by_orig_id(case, time_name):
 
 
 def test_parcel_reordering_changes_only_round_off(tmp_path):
-    """Parcels put in cell order (list and memory) every step, every 50
+    """Parcels put in cell order (list and memory) every step, every 100
     steps (default) or never: the same parcels end in the same cells with
     the same state to round-off (only the order of the cell sums differs).
     All seed forces and the torque, no collisions (their pairing follows
@@ -112,7 +112,7 @@ def test_parcel_reordering_changes_only_round_off(tmp_path):
 
     # Written in list order: random cells without reordering (as created),
     # nearly in cell order with it (reordered at the last step's start,
-    # 100 steps = a multiple of 50)
+    # 100 steps = a multiple of 100)
     def descents(name):
         return np.mean(np.diff(_positions(cases[name], END)[1]) < 0)
 

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "SpinningCloud.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -122,7 +123,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
         this->solution().dict().template getOrDefault<label>
         (
             "reorderInterval",
-            50
+            100
         )
     ),
     lastReorderIndex_(-1),
@@ -384,10 +385,15 @@ void Foam::SpinningCloud<CloudType>::motion
         )
     )
     {
-        reorderParcelsByCell(*this, mesh.nCells());
+        const clockTime clock;
+        const label nMoved = reorderParcelsByCell(*this, mesh.nCells());
         this->updateCellOccupancy();
         lastReorderIndex_ = timeIndex;
         reorderAfterWrite_ = false;
+
+        Info<< "    " << this->name() << ": parcels put in cell order ("
+            << returnReduce(nMoved, sumOp<label>()) << " moved, "
+            << clock.elapsedTime() << " s)" << endl;
     }
 
     sumsValid_ = false;

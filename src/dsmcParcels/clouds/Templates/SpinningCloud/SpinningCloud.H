@@ -85,7 +85,7 @@ private:
 
         //- Put the parcels in cell order (list and memory) every this many
         //  time steps (solution dictionary keyword reorderInterval,
-        //  default 50; 0: never), on static meshes.  See
+        //  default 100; 0: never), on static meshes.  See
         //  reorderParcelsByCell.H.
         label reorderInterval_;
 
