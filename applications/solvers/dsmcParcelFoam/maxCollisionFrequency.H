@@ -3,6 +3,9 @@
 // (Maxwellian estimate: n the physical number density, theta the
 // one-component velocity variance of the parcels in the cell).  The step
 // over the local mean free time is nu dt, the mean of Eq. 1's P_i.
+// The parcel velocities include the cloud's pending drag correction
+// (SpinningCloud::correctVelocities), added here on the fly rather than
+// given to the parcels in a pass of its own.
 template<class CloudType>
 Foam::scalar maxCollisionFrequency(const CloudType& cloud)
 {
@@ -16,14 +19,20 @@ Foam::scalar maxCollisionFrequency(const CloudType& cloud)
     vectorField nU(nCells, Zero);
     scalarField nU2(nCells, Zero);
 
+    const vectorField& pendingU = cloud.pendingVelocityCorrection();
+
     for (const auto& parcel : cloud)
     {
         const label celli = parcel.cell();
         const scalar np = parcel.nParticle();
+        const vector U
+        (
+            pendingU.size() ? parcel.U() + pendingU[celli] : parcel.U()
+        );
         n[celli] += np;
         nd2[celli] += np*sqr(parcel.d());
-        nU[celli] += np*parcel.U();
-        nU2[celli] += np*magSqr(parcel.U());
+        nU[celli] += np*U;
+        nU2[celli] += np*magSqr(U);
     }
 
     scalar nuMax = 0;

@@ -25,8 +25,6 @@ if (adjustTimeStep)
 
     if (cloud.stochasticCollision().active())
     {
-        // The velocities as they are, with the last drag correction
-        cloud.applyVelocityCorrection();
         const scalar nuMax = maxCollisionFrequency(cloud);
         if (nuMax > 0)
         {

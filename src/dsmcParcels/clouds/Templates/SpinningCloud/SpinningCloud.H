@@ -212,6 +212,13 @@ public:
             //  they are written or read outside the cloud)
             void applyVelocityCorrection();
 
+            //- The velocity correction per cell still to be given to the
+            //  parcels (empty: none)
+            const vectorField& pendingVelocityCorrection() const
+            {
+                return pendingUCorrection_;
+            }
+
             void storeState();
 
             void restoreState();
