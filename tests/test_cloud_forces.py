@@ -557,7 +557,9 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
     walls = {name: [] for name in configurations}
     logs = {}
     total = 0.0
-    for repeat in range(3):
+    # interleaved repeats, the fastest of each: a load change on the shared
+    # machine hits both alike and a single slow run does not count
+    for repeat in range(5):
         for name, settings in configurations.items():
             case = tmp_path / f"{name}{repeat}"
             result = run_cloud(case, box, settings, positions, U0, 61.3e-6, omega=omega0, end_time=0.02,
