@@ -241,6 +241,8 @@ bool Foam::SpinningParcel<ParcelType>::move
 
     while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
     {
+        // The start position (for the cloud functions) and, from it, the
+        // deviation from the mesh centre plane: one position evaluation
         const point start = tetCache ? tetCache->position(p) : p.position();
         const scalar sfrac = p.stepFraction();
 
@@ -251,7 +253,7 @@ bool Foam::SpinningParcel<ParcelType>::move
         const scalar l = cellLengthScale[p.cell()];
         const vector d =
             tetCache
-          ? tetCache->deviationFromMeshCentre(p)
+          ? tetCache->deviationFromMeshCentre(start)
           : p.deviationFromMeshCentre();
 
         scalar f = 1 - p.stepFraction();

@@ -238,12 +238,13 @@ public:
             return tet(p).A & p.coordinates();
         }
 
-        //- As particle::deviationFromMeshCentre() on a static mesh
-        vector deviationFromMeshCentre(const particle& p) const
+        //- As particle::deviationFromMeshCentre() on a static mesh, for a
+        //  particle at pos = position(p)
+        vector deviationFromMeshCentre(const vector& pos) const
         {
             if (reducedD_)
             {
-                vector pos = position(p), posC = pos;
+                vector posC = pos;
                 meshTools::constrainToMeshCentre(mesh_, posC);
                 return pos - posC;
             }
