@@ -70,15 +70,14 @@ void Foam::SpinningCloud<CloudType>::checkParcels() const
 
 
 template<class CloudType>
-void Foam::SpinningCloud<CloudType>::sumParcels()
+void Foam::SpinningCloud<CloudType>::sumParcels(parcelSums& sums) const
 {
-    sums_.reset(this->mesh().nCells());
+    sums.reset(this->mesh().nCells());
     for (const parcelType& p : *this)
     {
-        sums_.add(p);
+        sums.add(p);
     }
-    sums_.reduce();
-    sumsValid_ = true;
+    sums.reduce();
 }
 
 
@@ -247,10 +246,9 @@ Foam::SpinningCloud<CloudType>::theta() const
     }
     else
     {
-        for (const parcelType& p : *this)
-        {
-            theta[p.cell()] += p.nParticle()*p.volume();
-        }
+        parcelSums sums;
+        sumParcels(sums);
+        theta.primitiveFieldRef() = sums.cellVolume;
     }
 
     theta.primitiveFieldRef() /= this->mesh().V();
@@ -265,7 +263,8 @@ const Foam::parcelSums& Foam::SpinningCloud<CloudType>::sums()
 {
     if (!sumsValid_)
     {
-        sumParcels();
+        sumParcels(sums_);
+        sumsValid_ = true;
     }
     return sums_;
 }

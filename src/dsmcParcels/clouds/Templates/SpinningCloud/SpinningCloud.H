@@ -113,8 +113,9 @@ private:
 
         SpinningCloud(const SpinningCloud&) = delete;
 
-        //- Take sums_ in a pass of its own
-        void sumParcels();
+        //- The step's sums over the parcels as they are now, in a pass of
+        //  its own (cloud totals global)
+        void sumParcels(parcelSums& sums) const;
         void operator=(const SpinningCloud&) = delete;
 
         //- Set the cloud's own sub-models
@@ -196,9 +197,6 @@ public:
             //  global)
             const parcelSums& sums();
 
-            //- Total rotational kinetic energy of the parcels on this
-            //  processor (physical particles, nParticle weighted)
-            inline scalar rotationalKineticEnergyOfSystem() const;
 
 
         // Cloud evolution functions

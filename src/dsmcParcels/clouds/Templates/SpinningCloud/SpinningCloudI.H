@@ -26,19 +26,4 @@ Foam::SpinningCloud<CloudType>::seedForces() const
 }
 
 
-template<class CloudType>
-inline Foam::scalar
-Foam::SpinningCloud<CloudType>::rotationalKineticEnergyOfSystem() const
-{
-    scalar energy = 0;
-
-    for (const parcelType& p : *this)
-    {
-        energy += 0.5*p.nParticle()*p.momentOfInertia()*magSqr(p.omega());
-    }
-
-    return energy;
-}
-
-
 // ************************************************************************* //
