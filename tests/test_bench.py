@@ -1,0 +1,78 @@
+"""bench/riser (issue 7) at a tiny size: every run it offers works and its
+record holds what it prints (the benchmark itself is a script, not a test)."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+
+import pytest
+
+from dsmcparcel.openfoam import PROJECT_DIR as ROOT
+
+RUNS = ("same", "mppic", "parallel", "halves", "mppic_parallel")
+
+
+@pytest.fixture(scope="module")
+def record(tmp_path_factory):
+    work = tmp_path_factory.mktemp("bench")
+    command = [sys.executable, str(ROOT / "bench" / "riser"), "--ny", "20", "--nz", "20", "--parcels", "20000",
+               "--warmup", "2", "--steps", "20", "--repeat", "2", "--runs", ",".join(RUNS), "--work", str(work), "--keep"]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=900)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    path = re.search(r"^record: (\S+)$", result.stdout, re.M).group(1)
+    data = json.loads(open(path).read())
+    yield data, result.stdout, work
+    # a tiny run's record says nothing about performance: do not keep it
+    (ROOT / "bench" / "results" / path.rsplit("/", 1)[-1]).unlink(missing_ok=True)
+
+
+def test_every_run_reports_its_steps(record):
+    data, _, _ = record
+    assert set(data["runs"]) == set(RUNS)
+    for name, run in data["runs"].items():
+        assert run["parcels"] == 20000, name
+        assert run["per_step_s"] > 0 and len(run["repeats_per_step_s"]) == 2, name
+        assert run["ranks"] == (2 if name in ("parallel", "halves", "mppic_parallel") else 1), name
+
+
+def test_ratios_are_the_quotients_of_the_runs(record):
+    data, out, _ = record
+    runs, ratios = data["runs"], data["ratios"]
+    assert ratios["two_ranks_vs_serial"] == pytest.approx(
+        runs["parallel"]["wall_parcel_steps_per_s"] / runs["same"]["wall_parcel_steps_per_s"], rel=1e-12)
+    assert ratios["two_halves_vs_serial"] == pytest.approx(
+        runs["halves"]["wall_parcel_steps_per_s"] / runs["same"]["wall_parcel_steps_per_s"], rel=1e-12)
+    assert ratios["two_ranks_vs_two_halves"] == pytest.approx(
+        ratios["two_ranks_vs_serial"] / ratios["two_halves_vs_serial"], rel=1e-12)
+    assert ratios["mppic_two_ranks_vs_serial"] == pytest.approx(
+        runs["mppic_parallel"]["parcel_steps_per_s"] / runs["mppic"]["parcel_steps_per_s"], rel=1e-12)
+    # the slower half sets the pace of the pair
+    halves = runs["halves"]
+    assert halves["wall_per_step_s"] == max(halves["halves_per_step_s"])
+    assert len(ratios["two_ranks_vs_serial_per_round"]) == 2
+    assert "two_halves_vs_serial" in out and "mppic_two_ranks_vs_serial" in out
+
+
+def test_halves_are_one_ranks_share(record):
+    """Each half is the subdomain a rank gets from the (1 2 1) split: half
+    the width and the cells across it, half the parcels, so the same cell
+    size and parcels per cell; dsmcParcelFoam holds the same superficial
+    velocity in it, so it carries the same mean flow as the full box."""
+    data, _, work = record
+    full = json.loads((work / "same" / "riserParameters.json").read_text())
+    for name in ("a", "b"):
+        half = json.loads((work / "halves" / name / "riserParameters.json").read_text())
+        assert half["width"] == full["width"] / 2 and half["ny"] == full["ny"] // 2
+        assert half["height"] == full["height"] and half["nz"] == full["nz"]
+        assert half["parcels"] == full["parcels"] // 2
+        assert half["solid_fraction"] == full["solid_fraction"]
+    same, halves = data["runs"]["same"], data["runs"]["halves"]
+    # the cell-mean gas velocity, set by the held superficial velocity
+    assert halves["final_mean_gas_velocity_z"] == pytest.approx(same["final_mean_gas_velocity_z"], rel=1e-3)
+    # MPPICFoam carries the mixture weight by a fixed jump but does not hold
+    # the superficial velocity: close to it over a few steps only
+    assert data["runs"]["mppic"]["final_mean_gas_velocity_z"] == pytest.approx(
+        same["final_mean_gas_velocity_z"], rel=0.03)
