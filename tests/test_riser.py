@@ -78,12 +78,21 @@ def test_no_parcel_lost_through_both_cyclic_directions(tmp_path):
     assert data["particle"][-1] * data["time"][-1] > 3 * params.height
 
 
-def test_serial_and_parallel_give_the_same_driving_gradient(tmp_path):
+@pytest.mark.parametrize("split", [(1, 2, 1), (1, 1, 2)], ids=["across-y", "across-z"])
+def test_serial_and_parallel_give_the_same_driving_gradient(tmp_path, split):
+    """Both cuts pass through a cyclic pair (the box is doubly periodic);
+    the cut across z, the flow direction, must not lose the mean driving
+    gradient (a volume force with global sums, not a cyclic jump)."""
+    from foamlib import FoamFile
+
     params = small_riser(end_time=0.05, write_interval=0.05, parcels=4000)
     serial = tmp_path / "serial"
     parallel = tmp_path / "parallel"
     write_riser_case(serial, params)
     shutil.copytree(serial, parallel)
+    with FoamFile(parallel / "system" / "decomposeParDict") as decomposition:
+        assert decomposition["method"] == "simple"
+        decomposition["coeffs", "n"] = list(split)
     run_foam(serial, "dsmcParcelFoam", timeout=600)
     run_foam(parallel, "decomposePar", timeout=300)
     run_foam(parallel, "dsmcParcelFoam", timeout=600, parallel=2)

@@ -9,9 +9,13 @@ import numpy as np
 from foamlib import FoamFieldFile, FoamFile
 
 
-def write_dict(path: str | Path, content: Mapping[str, Any], cls: str = "dictionary") -> Path:
+def write_dict(
+    path: str | Path, content: Mapping[str, Any], cls: str = "dictionary", comment: str | None = None
+) -> Path:
     """Write ``content`` (nested dicts; ``None`` for a bare keyword) as an
-    OpenFOAM dictionary file, replacing any previous file."""
+    OpenFOAM dictionary file, replacing any previous file; ``comment``
+    (lines of text) goes after the header as // comments, for the user who
+    opens the file."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.unlink(missing_ok=True)
@@ -20,6 +24,11 @@ def write_dict(path: str | Path, content: Mapping[str, Any], cls: str = "diction
         foam_file["FoamFile"] = {"version": 2.0, "format": "ascii", "class": cls, "object": path.name}
         for key, value in content.items():
             foam_file[key] = value
+    if comment:
+        text = path.read_text()
+        header_end = text.index("}", text.index("FoamFile")) + 1
+        lines = "".join(f"// {line}".rstrip() + "\n" for line in comment.splitlines())
+        path.write_text(text[:header_end] + "\n\n" + lines + text[header_end:])
     return path
 
 

@@ -193,10 +193,22 @@ def _write_solver_controls(case: Path, params: RiserParameters) -> None:
                    "momentumPredictor": True, "pRefCell": 0, "pRefValue": 0},
     })
     write_dict(case / "system" / "decomposeParDict", {
-        # Debian's scotch decomposition library is a stub: use simple
         "numberOfSubdomains": 2, "method": "simple",
         "coeffs": {"n": [1, 2, 1]},
-    })
+    }, comment=DECOMPOSITION_NOTE)
+
+
+#: Written at the top of the case's decomposeParDict
+DECOMPOSITION_NOTE = """\
+Debian's libscotchDecomp is a stub (its serial scotch is not packaged):
+use method simple.  The split (1 N 1) cuts across y, where the parcels
+move slowly, so few cross a processor face per step.  Any split works,
+also (1 1 N) across the z cyclic: the mean driving pressure gradient is a
+volume force with global sums, not a jump on the cyclic, so no cut loses
+it (tests/test_riser.py runs both against the serial case).
+    decomposePar
+    mpirun -np N dsmcParcelFoam -parallel > log.dsmcParcelFoam
+    reconstructPar"""
 
 
 def _json(params: RiserParameters) -> str:
