@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dsmcparcel.riser import RiserParameters, write_riser_case
-from conftest import report, run_foam
+from conftest import read_lagrangian, report, run_foam
 
 G = 9.81
 
@@ -103,6 +103,36 @@ def test_serial_and_parallel_give_the_same_driving_gradient(tmp_path, split):
     # round-off of the reductions and the linear solvers
     np.testing.assert_allclose(b["dpdz"], a["dpdz"], rtol=1e-3)
     np.testing.assert_allclose(b["Us"], params.superficial_velocity, rtol=1e-6)
+
+
+def test_parcels_crossing_several_processor_faces_in_one_step(tmp_path):
+    """Parcels at 3 m/s across a subdomain of two 2.5 mm cells per rank,
+    dt = 2 ms: many cross two or more processor faces per step, so a rank
+    receives parcels in several exchanges of one step.  (v1912's
+    DLListBase::removeHead leaves a one-parcel list pointing at the parcel
+    it removed; the next exchange then spliced parcels into the cloud's
+    own list, found on the seed's full-size case at t = 0.1 s.)  The cloud
+    checks every step that each parcel it counts is in its list; the run
+    writes mid-way (and reorders after it) and must give the serial
+    driving gradient with every parcel reconstructed."""
+    params = small_riser(ny=4, nz=10, width=0.01, parcels=4000, fluctuation_velocity=3.0, delta_t=2e-3,
+                         end_time=0.02, write_interval=0.01)
+    serial, parallel = tmp_path / "serial", tmp_path / "parallel"
+    write_riser_case(serial, params)
+    shutil.copytree(serial, parallel)
+    run_foam(serial, "dsmcParcelFoam", timeout=300)
+    run_foam(parallel, "decomposePar", timeout=300)
+    run_foam(parallel, "dsmcParcelFoam", timeout=300, parallel=2)
+    a, b = read_riser(serial), read_riser(parallel)
+    assert len(a) == len(b) == 10
+    assert np.all(b["parcels"] == params.parcels)
+    # the parcels cover 2.4 cells per step at the start
+    assert params.fluctuation_velocity * params.delta_t > 2 * params.width / params.ny
+    np.testing.assert_allclose(b["dpdz"], a["dpdz"], rtol=1e-3)
+    run_foam(parallel, "reconstructPar", "-latestTime", timeout=300)
+    diameters = read_lagrangian(parallel, "0.02", "d")
+    assert diameters.shape == (params.parcels,)
+    np.testing.assert_allclose(diameters, params.diameter, rtol=1e-12)
 
 
 @pytest.mark.parametrize(

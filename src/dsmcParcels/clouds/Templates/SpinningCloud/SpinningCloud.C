@@ -70,6 +70,24 @@ void Foam::SpinningCloud<CloudType>::checkParcels() const
 
 
 template<class CloudType>
+void Foam::SpinningCloud<CloudType>::checkParcelCount
+(
+    const parcelSums& sums
+) const
+{
+    if (sums.nParcels != this->size())
+    {
+        FatalErrorInFunction
+            << "Cloud " << this->name() << " on processor "
+            << Pstream::myProcNo() << " counts " << this->size()
+            << " parcels but " << sums.nParcels << " are linked in its"
+            << " list: the parcel list is broken, stopping before the"
+            << " parcels are written" << exit(FatalError);
+    }
+}
+
+
+template<class CloudType>
 void Foam::SpinningCloud<CloudType>::sumParcels(parcelSums& sums) const
 {
     sums.reset(this->mesh().nCells());
@@ -77,6 +95,7 @@ void Foam::SpinningCloud<CloudType>::sumParcels(parcelSums& sums) const
     {
         sums.add(p);
     }
+    checkParcelCount(sums);
     sums.reduce();
 }
 
@@ -520,10 +539,14 @@ void Foam::SpinningCloud<CloudType>::moveParcels
         }
 
         // Tracked parcels received join the cloud at its end, in the order
-        // Cloud::move would have appended them
+        // Cloud::move would have appended them.  Not removeHead(): in
+        // v1912 it leaves first_/last_ on the removed parcel when it was
+        // the only one (the last link points to itself), so the next
+        // exchange would append to that stale link, i.e. splice the new
+        // parcels into the cloud's own list and lose the parcels after it
         while (received.size())
         {
-            this->addParticle(received.removeHead());
+            this->addParticle(received.remove(received.first()));
         }
         firstPass = false;
 
@@ -596,6 +619,7 @@ void Foam::SpinningCloud<CloudType>::moveParcels
 
     if (sumHere)
     {
+        checkParcelCount(sums_);
         sums_.reduce();
         sumsValid_ = true;
     }

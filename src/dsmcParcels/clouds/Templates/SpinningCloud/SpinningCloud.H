@@ -116,6 +116,10 @@ private:
         //- The step's sums over the parcels as they are now, in a pass of
         //  its own (cloud totals global)
         void sumParcels(parcelSums& sums) const;
+
+        //- FatalError unless every parcel the cloud counts was summed, i.e.
+        //  is linked in its list (sums of this processor's parcels)
+        void checkParcelCount(const parcelSums& sums) const;
         void operator=(const SpinningCloud&) = delete;
 
         //- Set the cloud's own sub-models

@@ -54,6 +54,9 @@ public:
         //- Rotational kinetic energy [J]
         scalar rotationalEnergy = 0;
 
+        //- Parcels summed on this processor (not reduced)
+        label nParcels = 0;
+
         //- The cloud totals are global (reduce() called)
         bool reduced = false;
 
@@ -72,6 +75,7 @@ public:
             nParticle = 0;
             kineticEnergy = 0;
             rotationalEnergy = 0;
+            nParcels = 0;
             reduced = false;
         }
 
@@ -92,6 +96,7 @@ public:
             nParticle += np;
             kineticEnergy += np*0.5*m*(p.U() & p.U());
             rotationalEnergy += 0.5*np*p.momentOfInertia()*magSqr(p.omega());
+            ++nParcels;
         }
 
         //- Sum the cloud totals over the processors (the cell sums stay
