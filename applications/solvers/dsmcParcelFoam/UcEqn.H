@@ -38,7 +38,7 @@ if (pimple.momentumPredictor())
     (
         UcEqn
      ==
-        fvc::reconstruct
+        reconstructFlux
         (
             phicForces/rAUcf - fvc::snGrad(p)*mesh.magSf()
         )

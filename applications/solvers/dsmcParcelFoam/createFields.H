@@ -107,6 +107,9 @@ volVectorField Up
 
 #include "updateVoidFraction.H"
 
+// fvc::reconstruct with the cells' face geometry computed once
+const staticReconstruct reconstructFlux(mesh);
+
 surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
 surfaceScalarField alphaPhic("alphaPhic", alphacf*phic);
 

@@ -29,6 +29,7 @@ Description
 #include "OFstream.H"
 #include "clockTime.H"
 #include "maxCollisionFrequency.H"
+#include "staticReconstruct.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
