@@ -29,7 +29,14 @@ surfaceScalarField rAUcf("Dp", fvc::interpolate(rAUc));
 // face coefficient multiplies it, so that reconstructing phicForces/rAUcf
 // returns forces whose domain sum is that of the cell forces: no momentum
 // is made or lost where rAUc varies (dense cells).
-surfaceScalarField phicForces("phicForces", rAUcf*fvc::flux(cloudVolSUSu/rhoc));
+// The parts that stay the same through the correctors are summed once
+const surfaceScalarField phicForcesFixed
+(
+    "phicForcesFixed",
+    rAUcf*fvc::flux(cloudVolSUSu/rhoc)
+  + alphacf*rAUcf*(g & mesh.Sf())
+);
+surfaceScalarField phicForces("phicForces", phicForcesFixed);
 #include "phicForces.H"
 
 if (pimple.momentumPredictor())

@@ -1,6 +1,6 @@
 // Face fluxes of the forces other than the periodic pressure (see UcEqn.H),
-// rebuilt whenever the driving gradient G changes
+// rebuilt whenever the driving gradient G changes: particle reaction and
+// gas weight (phicForcesFixed) minus the driving gradient
 phicForces =
-    rAUcf*fvc::flux(cloudVolSUSu/rhoc)
-  + alphacf*rAUcf*(g & mesh.Sf())
+    phicForcesFixed
   - rAUcf*drivingGradient*(flowDirection & mesh.Sf());
