@@ -7,7 +7,7 @@ import shutil
 import numpy as np
 import pytest
 
-from dsmcparcel.riser import RiserParameters, write_riser_case
+from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
 from conftest import read_lagrangian, report, run_foam
 
 G = 9.81
@@ -103,6 +103,38 @@ def test_serial_and_parallel_give_the_same_driving_gradient(tmp_path, split):
     # round-off of the reductions and the linear solvers
     np.testing.assert_allclose(b["dpdz"], a["dpdz"], rtol=1e-3)
     np.testing.assert_allclose(b["Us"], params.superficial_velocity, rtol=1e-6)
+
+
+def test_restart_continues_the_run(tmp_path):
+    """A restart from a written time continues the continuous run: with
+    every seed force, the torque and modified Nanbu collisions, the riser
+    statistics after the restart agree to round-off (the template's
+    writePrecision 12 for the driving gradient and the time value).  The
+    void fraction's old time was lost at every start (ddt(alphac) = 0 in
+    the first step), which made a restart differ by 1e-5 at once."""
+    from foamlib import FoamFile
+
+    params = small_riser(solid_fraction=0.004, fluctuation_velocity=0.05, end_time=0.06, write_interval=0.03,
+                         forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu")
+    continuous, restart = tmp_path / "continuous", tmp_path / "restart"
+    write_riser_case(continuous, params)
+    shutil.copytree(continuous, restart)
+    run_foam(continuous, "dsmcParcelFoam", timeout=300)
+    with FoamFile(restart / "system" / "controlDict") as control:
+        control["endTime"] = 0.03
+    run_foam(restart, "dsmcParcelFoam", timeout=300)
+    with FoamFile(restart / "system" / "controlDict") as control:
+        control["endTime"] = 0.06
+        control["startFrom"] = "latestTime"
+    run_foam(restart, "dsmcParcelFoam", timeout=300)
+    whole = read_riser(continuous)
+    path = restart / "postProcessing" / "dsmcParcelFoam" / "0.03" / "riser.dat"
+    second = np.genfromtxt(path, usecols=range(9), names=whole.dtype.names)
+    tail = whole[whole["time"] > 0.03 + 1e-9]
+    assert len(second) == len(tail) >= 5
+    np.testing.assert_allclose(second["time"], tail["time"], rtol=1e-12)
+    for name in ("dpdz", "particle", "slip"):
+        np.testing.assert_allclose(second[name], tail[name], rtol=1e-8, err_msg=name)
 
 
 def test_parcels_crossing_several_processor_faces_in_one_step(tmp_path):

@@ -107,6 +107,12 @@ volVectorField Up
 
 #include "updateVoidFraction.H"
 
+// Register the old-time void fraction now: the first step changes alphac
+// (after the cloud moves) before ddt(alphac) asks for its old value, which
+// would otherwise be a copy of the new one (no ddt of alphac in the first
+// step, and a restart that does not continue the run it restarts)
+alphac.oldTime();
+
 // fvc::reconstruct with the cells' face geometry computed once
 const staticReconstruct reconstructFlux(mesh);
 
