@@ -105,28 +105,34 @@ def test_serial_and_parallel_give_the_same_driving_gradient(tmp_path, split):
     np.testing.assert_allclose(b["Us"], params.superficial_velocity, rtol=1e-6)
 
 
-def test_restart_continues_the_run(tmp_path):
+@pytest.mark.parametrize("ranks", [1, 2], ids=["serial", "2-ranks"])
+def test_restart_continues_the_run(tmp_path, ranks):
     """A restart from a written time continues the continuous run: with
     every seed force, the torque and modified Nanbu collisions, the riser
     statistics after the restart agree to round-off (the template's
-    writePrecision 12 for the driving gradient and the time value).  The
-    void fraction's old time was lost at every start (ddt(alphac) = 0 in
-    the first step), which made a restart differ by 1e-5 at once."""
+    writePrecision 12 for the driving gradient and the time value).  Two
+    defects made restarts differ at once: the void fraction's old time was
+    lost at every start (ddt(alphac) = 0 in the first step; 7.5e-4), and
+    in parallel every processor read processor 0's random state, since the
+    cloud's output properties are a global dictionary (8e-5)."""
     from foamlib import FoamFile
 
     params = small_riser(solid_fraction=0.004, fluctuation_velocity=0.05, end_time=0.06, write_interval=0.03,
                          forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu")
     continuous, restart = tmp_path / "continuous", tmp_path / "restart"
     write_riser_case(continuous, params)
+    if ranks > 1:
+        run_foam(continuous, "decomposePar", timeout=300)
     shutil.copytree(continuous, restart)
-    run_foam(continuous, "dsmcParcelFoam", timeout=300)
+    run_foam(continuous, "dsmcParcelFoam", timeout=300, parallel=ranks)
     with FoamFile(restart / "system" / "controlDict") as control:
         control["endTime"] = 0.03
-    run_foam(restart, "dsmcParcelFoam", timeout=300)
+    run_foam(restart, "dsmcParcelFoam", timeout=300, parallel=ranks)
     with FoamFile(restart / "system" / "controlDict") as control:
         control["endTime"] = 0.06
         control["startFrom"] = "latestTime"
-    run_foam(restart, "dsmcParcelFoam", timeout=300)
+    log = run_foam(restart, "dsmcParcelFoam", timeout=300, parallel=ranks).log
+    assert "continuing the stored random sequence" in log
     whole = read_riser(continuous)
     path = restart / "postProcessing" / "dsmcParcelFoam" / "0.03" / "riser.dat"
     second = np.genfromtxt(path, usecols=range(9), names=whole.dtype.names)

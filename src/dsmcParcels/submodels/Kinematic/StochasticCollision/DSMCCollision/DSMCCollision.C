@@ -40,27 +40,41 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
             << ", must be >= 1" << exit(FatalIOError);
     }
 
-    // Continue the random sequence of a previous run if its state was
-    // stored with the cloud at the start time (same seed, same processor)
-    string state;
+    // Continue the random sequences of a previous run if their states were
+    // stored with the cloud at the start time (same seed, same number of
+    // processors).  The cloud's output properties are a global dictionary
+    // (the master's copy is read and broadcast), so the states of all
+    // processors are stored in one list, each processor taking its own.
+    List<string> states;
     label storedSeed = seed_ - 1;
-    this->getModelProperty("rngState", state);
+    this->getModelProperty("rngStates", states);
     this->getModelProperty("seed", storedSeed);
 
     const label timeIndex = owner.db().time().timeIndex();
 
-    if (!state.empty() && storedSeed == seed_ && rnd_.setState(state))
+    if
+    (
+        states.size() == Pstream::nProcs()
+     && storedSeed == seed_
+     && returnReduce(rnd_.setState(states[Pstream::myProcNo()]), andOp<bool>())
+    )
     {
         Info<< "    " << this->modelType()
             << ": continuing the stored random sequence" << endl;
     }
     else
     {
-        // Fresh stream; the time index keeps a start from a later time
-        // without stored state from replaying the sequence of time 0
+        // Fresh streams; the time index keeps a start from a later time
+        // without stored states from replaying the sequence of time 0
         rnd_.reseed(seed_, Pstream::myProcNo(), timeIndex);
         Info<< "    " << this->modelType() << ": new random sequence, seed "
-            << seed_ << endl;
+            << seed_;
+        if (states.size() && states.size() != Pstream::nProcs())
+        {
+            Info<< " (states stored for " << states.size()
+                << " processors, running on " << Pstream::nProcs() << ')';
+        }
+        Info<< endl;
     }
 
     Info<< "    " << this->modelType() << ": e = " << impulse_.e()
@@ -187,8 +201,12 @@ void Foam::DSMCCollision<CloudType>::collide
     // KinematicCloud::postEvolve writes at this write time
     if (cloud.db().time().writeTime())
     {
+        List<string> states(Pstream::nProcs());
+        states[Pstream::myProcNo()] = rnd_.state();
+        Pstream::gatherList(states);
+        Pstream::scatterList(states);
         this->setModelProperty("seed", seed_);
-        this->setModelProperty("rngState", rnd_.state());
+        this->setModelProperty("rngStates", states);
     }
 }
 

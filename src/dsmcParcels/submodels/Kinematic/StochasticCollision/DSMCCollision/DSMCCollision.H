@@ -16,11 +16,13 @@ Description
     This class handles what both share:
       - the coefficients e, muF (HardSphereImpulse) and seed;
       - the random generator (DSMCRandom): one stream per processor derived
-        from (seed, processor number, time index at start); its state is
-        stored in the cloud's output properties
+        from (seed, processor number, time index at start); the states of
+        all processors are stored in the cloud's output properties
         (<time>/uniform/lagrangian/<cloud>/<cloud>OutputProperties, entry
-        collisionModel/<model>/rngState) at every write time and read back
-        on restart, so a restart continues the same sequence;
+        collisionModel/<model>/rngStates, one per processor: the dictionary
+        is global, read on the master) at every write time and read back
+        on restart with the same number of processors, so a restart
+        continues the same sequences;
       - the per-cell parcel lists;
       - per-step diagnostics, reduced over processors, in the log and in
         postProcessing/<cloud>/<model>/<startTime>/collisions.dat.
