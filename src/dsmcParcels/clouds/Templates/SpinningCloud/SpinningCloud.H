@@ -120,6 +120,7 @@ private:
         //- FatalError unless every parcel the cloud counts was summed, i.e.
         //  is linked in its list (sums of this processor's parcels)
         void checkParcelCount(const parcelSums& sums) const;
+
         void operator=(const SpinningCloud&) = delete;
 
         //- Set the cloud's own sub-models
