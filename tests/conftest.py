@@ -103,6 +103,13 @@ def copy_case(tmp_path):
     return _copy
 
 
+def read_riser(case: Path) -> np.ndarray:
+    """dsmcParcelFoam's per-step riser statistics (postProcessing/.../riser.dat)."""
+    path = case / "postProcessing" / "dsmcParcelFoam" / "0" / "riser.dat"
+    return np.genfromtxt(path, usecols=range(9), names=[
+        "time", "deltaT", "Us", "dpdz", "gas", "particle", "slip", "variance", "parcels"])
+
+
 def report(name: str, error: float, wall_time: float, **extra: float) -> None:
     """Print a verification result: the error and the wall time it took."""
     details = "".join(f" {k}={v:.6g}" for k, v in extra.items())

@@ -8,15 +8,9 @@ import numpy as np
 import pytest
 
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
-from conftest import read_lagrangian, report, run_foam
+from conftest import read_lagrangian, read_riser, report, run_foam
 
 G = 9.81
-
-
-def read_riser(case):
-    path = case / "postProcessing" / "dsmcParcelFoam" / "0" / "riser.dat"
-    return np.genfromtxt(path, usecols=range(9), names=[
-        "time", "deltaT", "Us", "dpdz", "gas", "particle", "slip", "variance", "parcels"])
 
 
 def small_riser(**overrides) -> RiserParameters:
@@ -178,6 +172,7 @@ def test_parcels_crossing_several_processor_faces_in_one_step(tmp_path):
     [
         ({"superficialVelocity": -1.0}, "superficialVelocity must be positive"),
         ({"superficialVelocity": None}, "Missing keyword superficialVelocity"),
+        ({"alphacMin": 1.5}, "alphacMin must be in (0, 1)"),
     ],
 )
 def test_bad_gas_properties_stop_before_output(tmp_path, change, message):

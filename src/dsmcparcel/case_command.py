@@ -26,6 +26,7 @@ _OPTIONS = {
     "fluctuation_velocity": "standard deviation of the initial parcel velocity [m/s] (default 0.1 v_t)",
     "end_time": "end time [s]",
     "write_interval": "write interval [s]",
+    "arrangement": "initial positions: random or regular (staggered rows, seed 001 Fig. 1a)",
     "seed": "random seed for the initial parcels and the collisions",
     "collision_model": "stochastic collision model: modifiedNanbu, noTimeCounter or none",
     "torque_model": "torque model: viscousTorque or none",

@@ -37,6 +37,21 @@ def terminal_velocity(d: float, rho_p: float, rho_f: float, mu: float, g: float 
     return brentq(residual, 1e-9, 1e3, xtol=1e-14, rtol=1e-13)
 
 
+def uniform_suspension_slip(d: float, rho_p: float, rho_f: float, mu: float, alpha: float,
+                            g: float = 9.81) -> float:
+    """Slip of a uniform fluidised suspension of solid fraction ``alpha``.
+
+    The mean pressure gradient carries the mixture (rho_m = alpha rho_p +
+    (1 - alpha) rho_f), so each particle feels the buoyancy of the mixture,
+    not of the gas (Eq. 3's pressure-gradient force): drag balances
+    (rho_p - rho_m) V_p g.  At alpha -> 0 this is the terminal velocity.
+    """
+    if not 0 <= alpha < 1:
+        raise ValueError(f"uniform_suspension_slip: alpha must be in [0, 1), not {alpha}")
+    rho_m = alpha * rho_p + (1 - alpha) * rho_f
+    return terminal_velocity(d, rho_p - rho_m + rho_f, rho_f, mu, g)
+
+
 def relaxation_distance(v_t: float, g: float = 9.81) -> float:
     """Eq. 18-19: l_R = v_t tau_R with tau_R = v_t/g."""
     return v_t**2 / g

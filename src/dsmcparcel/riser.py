@@ -2,8 +2,9 @@
 
 ``RiserParameters`` holds the physical parameters (defaults: Table 1 and
 Fig. 2); ``write_riser_case`` writes a complete case: mesh, dictionaries,
-gas fields and the initial parcels (uniform positions, uniform mean
-velocity plus a Gaussian fluctuation per parcel, Sec. 3.1).
+gas fields and the initial parcels (uniform mean velocity plus a Gaussian
+fluctuation per parcel, Sec. 3.1) at random positions or, for seed 001's
+"regular" start (its Fig. 1a), on a staggered lattice.
 """
 
 from __future__ import annotations
@@ -19,10 +20,13 @@ from .cloudcase import DIM_VELOCITY, CloudSettings, write_gravity, write_system
 from .foamdicts import PERIODIC_BOX_BOUNDARY, write_dict, write_vol_field
 from .lagrangian import convert_to_coordinates, write_cloud
 from .mesh import PeriodicBox
-from .physics import terminal_velocity
+from .physics import terminal_velocity, uniform_suspension_slip
 
 #: Kinematic pressure p/rho [m2/s2]
 DIM_KINEMATIC_PRESSURE = (0, 2, -2, 0, 0, 0, 0)
+
+#: Initial parcel positions the template writes
+ARRANGEMENTS = ("random", "regular")
 
 SEED_FORCES = ("MorsiAlexanderDrag", "totalPressureGradient", "weight", "MagnusLift", "SaffmanLift")
 
@@ -61,6 +65,9 @@ class RiserParameters:
     # Face crossings still end a sub-step.
     cloud_max_co: float = 1.0
     seed: int = 1
+    #: initial positions: "random" (uniform, seed 000 Sec. 3.1 and seed 001
+    #: Fig. 1b) or "regular" (staggered rows, seed 001 Fig. 1a)
+    arrangement: str = "random"
     forces: tuple[str, ...] = SEED_FORCES
     torque_model: str = "viscousTorque"
     collision_model: str = "modifiedNanbu"
@@ -79,6 +86,9 @@ class RiserParameters:
             raise ValueError("RiserParameters: friction must be non-negative")
         if self.parcels < 1 or self.ny < 1 or self.nz < 1:
             raise ValueError("RiserParameters: parcels, ny and nz must be at least 1")
+        if self.arrangement not in ARRANGEMENTS:
+            raise ValueError(f"RiserParameters: arrangement must be one of {', '.join(ARRANGEMENTS)}, "
+                             f"not {self.arrangement!r}")
         if self.write_interval > self.end_time:
             raise ValueError("RiserParameters: write_interval is longer than end_time: nothing would be written")
 
@@ -110,6 +120,66 @@ PRESETS: dict[str, RiserParameters] = {
     "tutorial": RiserParameters(ny=40, nz=40, parcels=40_000, width=0.1, height=0.125,
                                 end_time=1.0, write_interval=0.1),
 }
+
+
+def _suspension389(arrangement: str) -> RiserParameters:
+    """Seed 001's scene (its Table 1): 389 particles in a 7.72 x 7.68 mm
+    doubly periodic box of air, e = 0.8, from the "regular" (Fig. 1a, at
+    rest) or "random" (Fig. 1b-c, with a velocity per particle) start.
+
+    The seed's particle radius R_2 = 1.09e-4 m (5 in its units; R_1 = 5.5 is
+    taken as the reach of the solid boundary) gives d = 0.218 mm and the
+    areal solid fraction 389 pi R_2^2 / (W H) = 0.245, taken here as the
+    volume fraction of the one-cell-thick slab; rho_s = 160.49 kg/m3 keeps
+    its density ratio 131.  The seed drives the gas with a body force equal
+    to the weight of the mixture, so the mixture's mean momentum stays
+    zero: the solids start about at rest with the gas passing them at the
+    slip of the uniform suspension.  Here the superficial velocity is that
+    slip times the void fraction, which starts the solids at rest too.  A
+    point-particle model needs cells larger than the particles: 8 x 8 cells
+    of 4.4 d, about six simulated particles per cell.
+    """
+    radius = 1.09e-4
+    width, height, n = 7.72e-3, 7.68e-3, 389
+    alpha = n * np.pi * radius**2 / (width * height)
+    d, rho_p, rho_f, mu = 2 * radius, 160.49, 1.225, 1.225 * 1.46e-5
+    slip = uniform_suspension_slip(d, rho_p, rho_f, mu, alpha)
+    return RiserParameters(
+        diameter=d, particle_density=rho_p, gas_density=rho_f, gas_viscosity=mu,
+        solid_fraction=alpha, width=width, height=height, ny=8, nz=8, parcels=n,
+        superficial_velocity=(1 - alpha) * slip, restitution=0.8, friction=0.0,
+        fluctuation_velocity=0.0 if arrangement == "regular" else None,
+        end_time=2.0, write_interval=0.02, delta_t=1e-4, arrangement=arrangement,
+    )
+
+
+PRESETS["suspension389-regular"] = _suspension389("regular")
+PRESETS["suspension389-random"] = _suspension389("random")
+
+
+def staggered_lattice(n: int, width: float, height: float) -> tuple[np.ndarray, np.ndarray]:
+    """``n`` points (y, z) in rows across a periodic ``width`` x ``height``.
+
+    Rows are equally spaced in z, their points equally spaced in y, and
+    every other row is shifted by half a spacing: a hexagonal packing where
+    the row count allows it (rows about sqrt(2/sqrt(3) n H/W), rounded to an
+    even number so that the shift repeats across the z period).  When n is
+    not a multiple of the rows, n mod rows rows, spread evenly, hold one
+    point more.  Points sit a quarter spacing off the row's grid lines, so
+    a lattice commensurate with the cells puts the same count in each cell.
+    """
+    if n < 1:
+        raise ValueError(f"staggered_lattice: n must be at least 1, not {n}")
+    rows = round(np.sqrt(2 / np.sqrt(3) * n * height / width))
+    rows = min(n, max(1, rows + rows % 2)) if n > 1 else 1
+    base, extra = divmod(n, rows)
+    ys, zs = [], []
+    for i in range(rows):
+        count = base + ((i + 1) * extra // rows - i * extra // rows)
+        spacing = width / count
+        ys.append((np.arange(count) + 0.25 + 0.5 * (i % 2)) * spacing)
+        zs.append(np.full(count, (i + 0.5) * height / rows))
+    return np.concatenate(ys), np.concatenate(zs)
 
 
 def write_riser_case(case_dir: str | Path, params: RiserParameters) -> Path:
@@ -147,8 +217,11 @@ def write_riser_case(case_dir: str | Path, params: RiserParameters) -> Path:
 
     rng = np.random.default_rng(params.seed)
     n = params.parcels
-    y = rng.uniform(0, box.width, n)
-    z = rng.uniform(0, box.height, n)
+    if params.arrangement == "regular":
+        y, z = staggered_lattice(n, box.width, box.height)
+    else:
+        y = rng.uniform(0, box.width, n)
+        z = rng.uniform(0, box.height, n)
     positions = np.column_stack([np.full(n, 0.5 * box.dx), y, z])
     fluctuation = (params.fluctuation_velocity if params.fluctuation_velocity is not None
                    else 0.1 * params.terminal_velocity)

@@ -23,6 +23,13 @@ if (!(superficialVelocity > 0))
 // Smallest void fraction the gas equations accept (random close packing
 // of spheres is 0.64 solid fraction)
 const scalar alphacMin(gasProperties.getOrDefault<scalar>("alphacMin", 0.36));
+if (!(alphacMin > 0 && alphacMin < 1))
+{
+    FatalIOErrorInFunction(gasProperties)
+        << "alphacMin must be in (0, 1), not " << alphacMin
+        << exit(FatalIOError);
+}
+voidFractionClipping voidFraction(alphacMin);
 
 const vector flowDirection(-g.value()/max(mag(g.value()), VSMALL));
 if (mag(g.value()) < VSMALL)
@@ -106,6 +113,7 @@ volVectorField Up
 );
 
 #include "updateVoidFraction.H"
+voidFraction.resetCounts();
 
 // Register the old-time void fraction now: the first step changes alphac
 // (after the cloud moves) before ddt(alphac) asks for its old value, which

@@ -30,6 +30,7 @@ Description
 #include "clockTime.H"
 #include "maxCollisionFrequency.H"
 #include "staticReconstruct.H"
+#include "voidFractionClipping.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -124,6 +125,7 @@ int main(int argc, char *argv[])
         if (runTime.writeTime())
         {
             #include "updateParticleVelocity.H"
+            voidFraction.report();
         }
 
         runTime.write();

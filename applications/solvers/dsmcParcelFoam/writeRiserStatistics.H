@@ -38,7 +38,7 @@
             riserFile()
                 << "# time deltaT superficialVelocity[m/s] dpdz[Pa/m] "
                 << "gasMeanU[m/s] particleMeanU[m/s] slip[m/s] "
-                << "solidFractionVariance/Poisson parcels deltaTLimit" << nl;
+                << "solidFractionVariance/Poisson parcels deltaTLimit clippedCells" << nl;
             riserFile().precision(12);
         }
 
@@ -49,7 +49,8 @@
             << particleMeanU - gasMeanU << ' '
             << alphapVar/max(poissonVar, VSMALL) << ' '
             << nParcels << ' '
-            << deltaTLimit << endl;
+            << deltaTLimit << ' '
+            << voidFraction.nCells() << endl;
     }
 
     Info<< "Superficial velocity = " << Us << " m/s, dp/dz = "

@@ -1,0 +1,87 @@
+// Where the parcels pack a cell beyond 1 - alphacMin the gas equations lose
+// meaning and the void fraction is clipped.  The run says so: a warning the
+// first time, then one summary per write time (steps clipped since the last
+// write, most cells clipped at once, largest solid fraction); every step's
+// count of clipped cells is a column of riser.dat.  A run that clips in
+// every step (a dense scene without a packing model) is then told plainly
+// without a warning per step.
+class voidFractionClipping
+{
+    Foam::scalar limit_;
+    Foam::label nCells_ = 0;
+    bool warned_ = false;
+    Foam::label steps_ = 0;
+    Foam::label clippedSteps_ = 0;
+    Foam::label maxCells_ = 0;
+    Foam::scalar maxTheta_ = 0;
+
+public:
+
+    explicit voidFractionClipping(const Foam::scalar alphacMin)
+    :
+        limit_(1 - alphacMin)
+    {}
+
+    //- Cells clipped in the last update (global)
+    Foam::label nCells() const
+    {
+        return nCells_;
+    }
+
+    //- Count the cells above the limit (collective: call on every rank)
+    void update(const Foam::scalarField& theta)
+    {
+        using namespace Foam;
+
+        const scalar maxTheta = gMax(theta);
+        nCells_ = 0;
+        ++steps_;
+        if (maxTheta > limit_)
+        {
+            forAll(theta, celli)
+            {
+                nCells_ += (theta[celli] > limit_);
+            }
+            reduce(nCells_, sumOp<label>());
+            ++clippedSteps_;
+            maxCells_ = max(maxCells_, nCells_);
+            maxTheta_ = max(maxTheta_, maxTheta);
+
+            if (!warned_)
+            {
+                Warning
+                    << "Solid fraction " << maxTheta << " above 1 - alphacMin = "
+                    << limit_ << " in " << nCells_ << " cells: void fraction"
+                    << " clipped (the gas equations lose meaning at close"
+                    << " packing).  Later clipping is summed up at each write"
+                    << " time and counted per step in riser.dat" << endl;
+                warned_ = true;
+            }
+        }
+    }
+
+    //- Forget the counts (the start-up evaluation is not a time step)
+    void resetCounts()
+    {
+        steps_ = 0;
+        clippedSteps_ = 0;
+        maxCells_ = 0;
+        maxTheta_ = 0;
+    }
+
+    //- The summary since the last call (at a write time)
+    void report()
+    {
+        using namespace Foam;
+
+        if (clippedSteps_)
+        {
+            Warning
+                << "Void fraction clipped at 1 - alphacMin = " << limit_
+                << " in " << clippedSteps_ << " of the last " << steps_
+                << " steps (at most " << maxCells_ << " cells at once,"
+                << " largest solid fraction " << maxTheta_ << ")" << endl;
+        }
+        resetCounts();
+    }
+};
