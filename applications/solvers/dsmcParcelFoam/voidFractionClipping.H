@@ -76,11 +76,19 @@ public:
 
         if (clippedSteps_)
         {
+            // DSMC has no excluded volume: nothing stops the parcels from
+            // filling a cell beyond its volume
+            const char* beyondCell =
+                maxTheta_ > 1
+              ? ": more particle volume than cell volume, the cloud has no"
+                " packing model, so the dense clusters are not physical"
+              : "";
             Warning
                 << "Void fraction clipped at 1 - alphacMin = " << limit_
                 << " in " << clippedSteps_ << " of the last " << steps_
                 << " steps (at most " << maxCells_ << " cells at once,"
-                << " largest solid fraction " << maxTheta_ << ")" << endl;
+                << " largest solid fraction " << maxTheta_ << ")"
+                << beyondCell << endl;
         }
         resetCounts();
     }
