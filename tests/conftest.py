@@ -110,6 +110,16 @@ def read_riser(case: Path) -> np.ndarray:
         "time", "deltaT", "Us", "dpdz", "gas", "particle", "slip", "variance", "parcels"])
 
 
+def run_riser(case: Path, params, timeout: float = 600):
+    """Write the riser case of ``params`` (RiserParameters), run dsmcParcelFoam:
+    (case, params, riser.dat statistics, run result)."""
+    from dsmcparcel.riser import write_riser_case
+
+    write_riser_case(case, params)
+    result = run_foam(case, "dsmcParcelFoam", timeout=timeout)
+    return case, params, read_riser(case), result
+
+
 def report(name: str, error: float, wall_time: float, **extra: float) -> None:
     """Print a verification result: the error and the wall time it took."""
     details = "".join(f" {k}={v:.6g}" for k, v in extra.items())

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
-from conftest import read_lagrangian, read_riser, report, run_foam
+from conftest import read_lagrangian, read_riser, report, run_foam, run_riser
 
 G = 9.81
 
@@ -28,11 +28,7 @@ def small_riser(**overrides) -> RiserParameters:
 
 @pytest.fixture(scope="module")
 def uniform_run(tmp_path_factory):
-    case = tmp_path_factory.mktemp("riser") / "uniform"
-    params = small_riser()
-    write_riser_case(case, params)
-    result = run_foam(case, "dsmcParcelFoam", timeout=600)
-    return case, params, read_riser(case), result
+    return run_riser(tmp_path_factory.mktemp("riser") / "uniform", small_riser())
 
 
 def test_driving_gradient_carries_the_mixture_weight(uniform_run):

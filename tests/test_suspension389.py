@@ -15,7 +15,7 @@ from scipy.spatial import cKDTree
 
 from dsmcparcel.physics import terminal_velocity, uniform_suspension_slip
 from dsmcparcel.riser import PRESETS, staggered_lattice, write_riser_case
-from conftest import read_lagrangian, read_riser, report, run_foam
+from conftest import read_lagrangian, read_riser, report, run_foam, run_riser
 
 G = 9.81
 #: seed 001, Table 1
@@ -74,11 +74,7 @@ def test_preset_matches_seed_001_table_1(tmp_path):
 
 @pytest.fixture(scope="module")
 def uniform_dense_run(tmp_path_factory):
-    case = tmp_path_factory.mktemp("suspension389") / "uniform"
-    params = commensurate_scene()
-    write_riser_case(case, params)
-    result = run_foam(case, "dsmcParcelFoam", timeout=600)
-    return case, params, read_riser(case), result
+    return run_riser(tmp_path_factory.mktemp("suspension389") / "uniform", commensurate_scene())
 
 
 def test_uniform_dense_suspension_slips_at_its_force_balance(uniform_dense_run):
