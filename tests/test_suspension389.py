@@ -111,14 +111,18 @@ def test_uniform_dense_suspension_carries_the_mixture_weight(uniform_dense_run):
     assert data["variance"][-1] == pytest.approx(data["variance"][0], rel=1e-6)
 
 
-def test_clipping_of_the_void_fraction_is_told_once_and_counted(tmp_path):
+@pytest.mark.parametrize("ranks", [1, 2], ids=["serial", "2-ranks"])
+def test_clipping_of_the_void_fraction_is_told_once_and_counted(tmp_path, ranks):
     """alphacMin 0.8 puts every cell of the uniform scene (solid fraction
     0.245) above 1 - alphacMin: every step clips all 16 cells.  One warning
-    at the first step, one summary per write time, a count per step."""
+    at the first step, one summary per write time, a count per step (summed
+    over the processors)."""
     case = write_riser_case(tmp_path / "clipped", commensurate_scene(end_time=0.02, write_interval=0.01))
     with FoamFile(case / "constant" / "gasProperties") as gas:
         gas["alphacMin"] = 0.8
-    result = run_foam(case, "dsmcParcelFoam", timeout=120)
+    if ranks > 1:
+        run_foam(case, "decomposePar", timeout=120)
+    result = run_foam(case, "dsmcParcelFoam", timeout=120, parallel=ranks)
     steps = result.log.count("\nTime = ")
     path = case / "postProcessing" / "dsmcParcelFoam" / "0" / "riser.dat"
     clipped = np.genfromtxt(path, usecols=10)
