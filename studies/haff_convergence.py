@@ -10,7 +10,7 @@ t = 10 tau, and writes into studies/results/:
   haff_convergence.png    max |T/T_Haff - 1| against wall time
 
 Usage (from the repository, after `. etc/bashrc`):
-  python studies/haff_convergence.py                 # full sweep (long)
+  python studies/haff_convergence.py                 # full sweep (about a minute on 2 cores)
   python studies/haff_convergence.py --small         # a few minutes
   python studies/haff_convergence.py --ppc 5 20 --cfl 0.05 --e 0.8
 """
