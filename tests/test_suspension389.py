@@ -13,7 +13,9 @@ import pytest
 from foamlib import FoamFile
 from scipy.spatial import cKDTree
 
+from dsmcparcel.io import Case
 from dsmcparcel.physics import terminal_velocity, uniform_suspension_slip
+from dsmcparcel.report import analyse_case
 from dsmcparcel.riser import PRESETS, staggered_lattice, write_riser_case
 from conftest import read_lagrangian, read_riser, report, run_foam, run_riser
 
@@ -131,3 +133,7 @@ def test_clipping_of_the_void_fraction_is_told_once_and_counted(tmp_path, ranks)
     summaries = re.findall(r"Void fraction clipped at 1 - alphacMin = 0.2 in (\d+) of the last (\d+) steps", result.log)
     assert len(summaries) == 2
     assert sum(int(a) for a, _ in summaries) == sum(int(b) for _, b in summaries) == steps
+    if ranks == 1:
+        # the cluster report says which maps show clipped cells
+        analysis = analyse_case(Case(case))
+        assert any("clipped at alphacMin = 0.8 in up to 16 cells (2 of 2 times)" in n for n in analysis.notes)

@@ -218,6 +218,11 @@ def analyse_case(
         parcels_per_cell, weight_ratio, diameter = math.nan, 1.0, math.nan
         notes.append("no cloud written: the normalised variance and the particle diameter are unknown")
 
+    # dsmcParcelFoam clips the void fraction at alphacMin where parcels pack
+    # a cell beyond it: there the maps and clusters show the clipped value
+    alphac_min = _number(_entry(case.path / "constant" / "gasProperties", "alphacMin"))
+    clipped_per_time: list[int] = []
+
     map_times = set(_evenly_spaced(times, options.n_maps))
     maps: list[tuple[float, np.ndarray]] = []
     snapshots: list[SnapshotClusters] = []
@@ -236,7 +241,16 @@ def analyse_case(
         points.append(slip_point(snapshot.time, snapshot.alphap, snapshot.alphac, snapshot.U, snapshot.Up, found))
         if tname in map_times:
             maps.append((snapshot.time, snapshot.alphap))
+        if math.isfinite(alphac_min):
+            clipped_per_time.append(int(np.count_nonzero(snapshot.alphac <= alphac_min * (1 + 1e-9))))
     assert snapshot is not None  # written_times never returns an empty list
+    if any(clipped_per_time):
+        notes.append(
+            f"the void fraction is clipped at alphacMin = {alphac_min:g} in up to {max(clipped_per_time)} cells "
+            f"({sum(1 for n in clipped_per_time if n)} of {len(clipped_per_time)} times): parcels packed those "
+            f"cells beyond {1 - alphac_min:g} solid, and the maps and clusters there show the clipped value "
+            "(the cloud has no packing model)"
+        )
     return CaseAnalysis(
         case=case,
         label=label or case.name,
