@@ -137,3 +137,30 @@ def test_clipping_of_the_void_fraction_is_told_once_and_counted(tmp_path, ranks)
         # the cluster report says which maps show clipped cells
         analysis = analyse_case(Case(case))
         assert any("clipped at alphacMin = 0.8 in up to 16 cells (2 of 2 times)" in n for n in analysis.notes)
+
+
+def test_scene_with_the_stress_keeps_the_mixture_momentum_balance(tmp_path):
+    """The particleStress force is internal to the solid phase: with
+    pair-conserving collisions (noTimeCounter) the particles' momentum
+    changes by the driving force minus the mixture's weight at every step,
+    as without it (tests/test_riser.py), while clusters form and press."""
+    params = dataclasses.replace(PRESETS["suspension389-random"], collision_model="noTimeCounter",
+                                 end_time=0.3, write_interval=0.1)
+    case, params, data, result = run_riser(tmp_path / "scene", params)
+    alpha = params.solid_fraction
+    volume = params.box.volume
+    particle_mass = params.particle_density * alpha * volume
+    weight = (params.gas_density * (1 - alpha) + params.particle_density * alpha) * G * volume
+    rate = particle_mass * np.diff(data["particle"]) / data["deltaT"][1:]
+    residual = np.abs(rate - (-data["dpdz"][1:] * volume - weight)) / weight
+    # At solid fraction 0.245 the balance holds to about 5e-3 of the weight
+    # without the stress too (with no collisions and only drag, pressure
+    # gradient and weight: 4.5e-3); a stress that does not sum to zero over
+    # the cloud, or is not kept over the sub-steps, breaks it by 0.2-0.4
+    report("dense scene momentum balance with the particle stress", residual.max(), result.wall_time,
+           rms=np.sqrt(np.mean(residual**2)))
+    assert residual.max() < 1e-2
+    # clustering pressed cells against packing, and no cell held more
+    # particle volume than its own (DSMC alone reaches twice that)
+    largest = [float(x) for x in re.findall(r"largest solid fraction (\S+)\)", result.log)]
+    assert largest and max(largest) < 1

@@ -249,7 +249,7 @@ def analyse_case(
             f"the void fraction is clipped at alphacMin = {alphac_min:g} in up to {max(clipped_per_time)} cells "
             f"({sum(1 for n in clipped_per_time if n)} of {len(clipped_per_time)} times): parcels packed those "
             f"cells beyond {1 - alphac_min:g} solid, and the maps and clusters there show the clipped value "
-            "(the cloud has no packing model)"
+            "(DSMC has no excluded volume; the particleStress force keeps dense clusters below packing)"
         )
     return CaseAnalysis(
         case=case,

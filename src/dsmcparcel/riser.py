@@ -69,6 +69,9 @@ class RiserParameters:
     #: Fig. 1b) or "regular" (staggered rows, seed 001 Fig. 1a)
     arrangement: str = "random"
     forces: tuple[str, ...] = SEED_FORCES
+    #: particleStress force (packing stress for dense scenes, not in seed
+    #: 000): the coefficients of its particleStressModel, or None for none
+    particle_stress: dict[str, Any] | None = None
     torque_model: str = "viscousTorque"
     collision_model: str = "modifiedNanbu"
 
@@ -138,6 +141,16 @@ def _suspension389(arrangement: str) -> RiserParameters:
     slip times the void fraction, which starts the solids at rest too.  A
     point-particle model needs cells larger than the particles: 8 x 8 cells
     of 4.4 d, about six simulated particles per cell.
+
+    At this solid fraction DSMC alone lets clusters pack beyond what
+    spheres can (up to twice the cell volume), so the scene adds the
+    particleStress force: OpenFOAM's exponential MPPIC stress, random close
+    packing 0.64, rising e-fold per 0.02 of solid fraction (negligible below
+    0.5: 0.007 Pa), g0/preExp = 8 Pa at packing (20 times the mixture
+    weight's pressure change over a cell, 0.4 Pa), its slope capped at
+    expMax 20, which bounds the particle-phase wave speed at
+    sqrt(g0 expMax/rho_s) = 7.1 m/s; maxDeltaT 1e-4 s keeps that wave
+    below 0.73 cells per step (the force stops the run beyond 1).
     """
     radius = 1.09e-4
     width, height, n = 7.72e-3, 7.68e-3, 389
@@ -149,7 +162,9 @@ def _suspension389(arrangement: str) -> RiserParameters:
         solid_fraction=alpha, width=width, height=height, ny=8, nz=8, parcels=n,
         superficial_velocity=(1 - alpha) * slip, restitution=0.8, friction=0.0,
         fluctuation_velocity=0.0 if arrangement == "regular" else None,
-        end_time=2.0, write_interval=0.02, delta_t=1e-4, arrangement=arrangement,
+        end_time=2.0, write_interval=0.02, delta_t=1e-4, max_delta_t=1e-4, arrangement=arrangement,
+        particle_stress={"type": "exponential", "alphaPacked": 0.64, "preExp": 50.0, "expMax": 20.0,
+                         "g0": 400.0},
     )
 
 
@@ -199,8 +214,11 @@ def write_riser_case(case_dir: str | Path, params: RiserParameters) -> Path:
         "superficialVelocity": params.superficial_velocity,
         "alphacMin": 0.36,
     })
+    forces: dict[str, Any] = {name: None for name in params.forces}
+    if params.particle_stress is not None:
+        forces["particleStress"] = {"particleStressModel": dict(params.particle_stress)}
     settings = CloudSettings(
-        forces={name: None for name in params.forces},
+        forces=forces,
         torque_model=params.torque_model,
         collision_model=params.collision_model,
         collision_coeffs=None if params.collision_model == "none" else

@@ -4,7 +4,8 @@
 // write, most cells clipped at once, largest solid fraction); every step's
 // count of clipped cells is a column of riser.dat.  A run that clips in
 // every step (a dense scene without a packing model) is then told plainly
-// without a warning per step.
+// without a warning per step.  (DSMC has no excluded volume: without the
+// particleStress force nothing keeps the parcels of a dense scene apart.)
 class voidFractionClipping
 {
     Foam::scalar limit_;
@@ -80,8 +81,9 @@ public:
             // filling a cell beyond its volume
             const char* beyondCell =
                 maxTheta_ > 1
-              ? ": more particle volume than cell volume, the cloud has no"
-                " packing model, so the dense clusters are not physical"
+              ? ": more particle volume than cell volume (DSMC has no"
+                " excluded volume; the particleStress force keeps dense"
+                " clusters below packing)"
               : "";
             Warning
                 << "Void fraction clipped at 1 - alphacMin = " << limit_

@@ -3,7 +3,7 @@
 -------------------------------------------------------------------------------
 Description
     Particle forces for the spinning cloud: OpenFOAM's own and the forces of
-    seed 000 (Eq. 3-7).
+    seed 000 (Eq. 3-7), and a packing stress for dense scenes.
 
 \*---------------------------------------------------------------------------*/
 
@@ -15,6 +15,7 @@ Description
 #include "WeightForce.H"
 #include "MagnusLiftForce.H"
 #include "SaffmanLiftForce.H"
+#include "ParticleStressForce.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -25,5 +26,6 @@ makeParticleForceModelType(TotalPressureGradientForce, basicSpinningCloud);
 makeParticleForceModelType(WeightForce, basicSpinningCloud);
 makeParticleForceModelType(MagnusLiftForce, basicSpinningCloud);
 makeParticleForceModelType(SaffmanLiftForce, basicSpinningCloud);
+makeParticleForceModelType(ParticleStressForce, basicSpinningCloud);
 
 // ************************************************************************* //
