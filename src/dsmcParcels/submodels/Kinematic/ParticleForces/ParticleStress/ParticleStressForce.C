@@ -4,6 +4,7 @@
 
 #include "ParticleStressForce.H"
 #include "meshTools.H"
+#include "particleForceCoeffs.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * * * Helpers * * * * * * * * * * * * * * * //
@@ -33,7 +34,8 @@ inline const dictionary& requiredSubDict
 
 
 //- A dual average on the mesh
-inline autoPtr<AveragingMethod<scalar>> dualAverage
+template<class Type>
+autoPtr<AveragingMethod<Type>> dualAverage
 (
     const fvMesh& mesh,
     const word& name
@@ -41,7 +43,7 @@ inline autoPtr<AveragingMethod<scalar>> dualAverage
 {
     dictionary dict;
     dict.add("averagingMethod", "dual");
-    return AveragingMethod<scalar>::New
+    return AveragingMethod<Type>::New
     (
         IOobject(name, mesh.time().timeName(), mesh),
         dict,
@@ -80,21 +82,9 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     meanAcceleration_(Zero),
     startAcceleration_()
 {
-    for (const entry& e : dict)
-    {
-        if
-        (
-            e.keyword() != "particleStressModel"
-         && e.keyword() != "maxWaveCourant"
-        )
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown keyword " << e.keyword() << " for the "
-                << typeName << " particle force" << nl
-                << "Valid keywords: (particleStressModel"
-                << " maxWaveCourant)" << exit(FatalIOError);
-        }
-    }
+    // Unknown keywords (typos) stop with the dictionary and keyword named
+    particleForceCoeffs(dict, typeName, {"particleStressModel", "maxWaveCourant"});
+
     if (!(maxWaveCourant_ > 0))
     {
         FatalIOErrorInFunction(dict)
@@ -139,21 +129,11 @@ void Foam::ParticleStressForce<CloudType>::cacheFields(const bool store)
     const word& name = this->owner().name();
 
     // As MPPIC's tracking data: volume, mass, rho and U, then the variance
-    alpha_ = dualAverage(mesh, name + ":particleStressAlpha");
-    autoPtr<AveragingMethod<scalar>> mass(dualAverage(mesh, name + ":particleStressMass"));
-    autoPtr<AveragingMethod<scalar>> rho(dualAverage(mesh, name + ":particleStressRho"));
-    autoPtr<AveragingMethod<scalar>> uSqr(dualAverage(mesh, name + ":particleStressUSqr"));
-    dictionary dualDict;
-    dualDict.add("averagingMethod", "dual");
-    autoPtr<AveragingMethod<vector>> uMean
-    (
-        AveragingMethod<vector>::New
-        (
-            IOobject(name + ":particleStressU", mesh.time().timeName(), mesh),
-            dualDict,
-            mesh
-        )
-    );
+    alpha_ = dualAverage<scalar>(mesh, name + ":particleStressAlpha");
+    auto mass = dualAverage<scalar>(mesh, name + ":particleStressMass");
+    auto rho = dualAverage<scalar>(mesh, name + ":particleStressRho");
+    auto uSqr = dualAverage<scalar>(mesh, name + ":particleStressUSqr");
+    auto uMean = dualAverage<vector>(mesh, name + ":particleStressU");
 
     for (const typename CloudType::parcelType& p : this->owner())
     {
@@ -179,7 +159,7 @@ void Foam::ParticleStressForce<CloudType>::cacheFields(const bool store)
     }
     uSqr->average(*mass);
 
-    tau_ = dualAverage(mesh, name + ":particleStressTau");
+    tau_ = dualAverage<scalar>(mesh, name + ":particleStressTau");
     tau_() = stressModel_->tau(*alpha_, *rho, *uSqr);
 
     // The cloud's net stress force, to be removed as a mean acceleration
