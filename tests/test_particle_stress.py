@@ -7,8 +7,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import report
-from dsmcparcel.cloudcase import CloudSettings
+from conftest import report, run_foam
+from dsmc_common import decompose
+from dsmcparcel.cloudcase import CloudSettings, write_cloud_case
+from dsmcparcel.lagrangian import convert_to_coordinates, write_cloud
 from dsmcparcel.mesh import PeriodicBox
 from test_cloud_forces import RHO_P, mid_plane, parcel_field, run_cloud, written_times
 
@@ -50,6 +52,28 @@ def test_stress_pushes_a_dense_blob_apart_and_conserves_momentum(tmp_path):
     assert np.sum(np.einsum("ij,ij->i", U[:, 1:], outward)) > 0
     # nothing out of the flow plane
     assert np.all(U[:, 0] == 0)
+
+
+def test_stress_is_the_same_on_two_ranks(tmp_path):
+    """The dual averages are synced across the processor faces and the
+    mean is a global sum: split across y through the blob, two ranks give
+    the serial velocities to round-off."""
+    start = blob()
+    n = len(start)
+    serial = tmp_path / "serial"
+    run_cloud(serial, BOX, stress_settings(), start, np.zeros((n, 3)), D, end_time=DT, delta_t=DT)
+    parallel = tmp_path / "parallel"
+    write_cloud_case(parallel, BOX, stress_settings(), end_time=DT, delta_t=DT)
+    write_cloud(parallel, "0", start, BOX.cell_of(start[:, 1], start[:, 2]), np.zeros((n, 3)), D, RHO_P, 1.0)
+    convert_to_coordinates(parallel, "0")  # the form decomposePar splits
+    decompose(parallel, 2, "y")
+    result = run_foam(parallel, "dsmcCloudFoam", timeout=300, parallel=2)
+    run_foam(parallel, "reconstructPar", timeout=300)
+    a = parcel_field(serial, written_times(serial)[-1], "U")
+    b = parcel_field(parallel, written_times(parallel)[-1], "U")
+    error = np.abs(b - a).max() / np.abs(a).max()
+    report("particle stress, 2 ranks vs serial", error, result.wall_time)
+    assert error < 1e-9
 
 
 def test_stress_stops_when_its_wave_crosses_a_cell_per_step(tmp_path):
