@@ -56,7 +56,7 @@ def settled_velocity_error(case: Path, ny: int, interpolation: str, n_parcels: i
         "ny": ny, "interpolation": interpolation, "cell_size": WIDTH / ny, "parcels": n_parcels,
         "steps": STEPS,
         "rms_error": float(np.sqrt(np.mean(error**2))), "max_error": float(np.abs(error).max()),
-        "lateral_drift": float(np.abs(parcel_field(case, written_times(case)[-1], "U")[:, 1]).max()),
+        "lateral_drift": float(np.abs(U[:, 1]).max()),
         "cloud_wall_s": cloud_wall_time(result.log), "run_wall_s": result.wall_time,
     }
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
-from conftest import read_lagrangian, read_riser, report, run_foam, run_riser
+from conftest import mixture_weight, momentum_balance, read_lagrangian, read_riser, report, run_foam, run_riser
 
 G = 9.81
 
@@ -33,8 +33,7 @@ def uniform_run(tmp_path_factory):
 
 def test_driving_gradient_carries_the_mixture_weight(uniform_run):
     case, params, data, result = uniform_run
-    alpha = params.solid_fraction
-    weight = (params.gas_density * (1 - alpha) + params.particle_density * alpha) * G
+    weight = mixture_weight(params)
     late = data["time"] > 5 * params.terminal_velocity / G  # five relaxation times
     measured = -data["dpdz"][late].mean()
     error = abs(measured - weight) / weight
@@ -285,19 +284,13 @@ def test_global_momentum_balance(tmp_path):
     write_riser_case(tmp_path, params)
     result = run_foam(tmp_path, "dsmcParcelFoam", timeout=600)
     data = read_riser(tmp_path)
-    volume = params.box.volume
-    alpha = params.solid_fraction
-    particle_mass = params.particle_density * alpha * volume
-    weight = (params.gas_density * (1 - alpha) + params.particle_density * alpha) * G * volume
     # gas momentum rho_f sum(alphac U_z V) = rho_f Us V: constant, checked
     np.testing.assert_allclose(data["Us"], params.superficial_velocity, rtol=1e-6)
-    rate = particle_mass * np.diff(data["particle"]) / data["deltaT"][1:]
-    forces = -data["dpdz"][1:] * volume - weight
-    residual = np.abs(rate - forces) / weight
+    residual, rate_max = momentum_balance(params, data)
     report("riser momentum balance", residual.max(), result.wall_time, rms=np.sqrt(np.mean(residual**2)))
     # The particles accelerate from rest: the balance is tested while the
     # rate of change is of the order of the weight itself
-    assert np.abs(rate).max() > weight
+    assert rate_max > 1
     assert residual.max() < 1e-4
 
 

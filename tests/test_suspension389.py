@@ -17,7 +17,7 @@ from dsmcparcel.io import Case
 from dsmcparcel.physics import terminal_velocity, uniform_suspension_slip
 from dsmcparcel.report import analyse_case
 from dsmcparcel.riser import PRESETS, staggered_lattice, write_riser_case
-from conftest import read_lagrangian, read_riser, report, run_foam, run_riser
+from conftest import mixture_weight, momentum_balance, read_lagrangian, read_riser, report, run_foam, run_riser
 
 G = 9.81
 #: seed 001, Table 1
@@ -101,8 +101,7 @@ def test_uniform_dense_suspension_slips_at_its_force_balance(uniform_dense_run):
 
 def test_uniform_dense_suspension_carries_the_mixture_weight(uniform_dense_run):
     case, params, data, result = uniform_dense_run
-    alpha = params.solid_fraction
-    weight = (params.gas_density * (1 - alpha) + params.particle_density * alpha) * G
+    weight = mixture_weight(params)
     late = data["time"] > 5 * params.terminal_velocity / G
     measured = -data["dpdz"][late].mean()
     error = abs(measured - weight) / weight
@@ -147,12 +146,7 @@ def test_scene_with_the_stress_keeps_the_mixture_momentum_balance(tmp_path):
     params = dataclasses.replace(PRESETS["suspension389-random"], collision_model="noTimeCounter",
                                  end_time=0.3, write_interval=0.1)
     case, params, data, result = run_riser(tmp_path / "scene", params)
-    alpha = params.solid_fraction
-    volume = params.box.volume
-    particle_mass = params.particle_density * alpha * volume
-    weight = (params.gas_density * (1 - alpha) + params.particle_density * alpha) * G * volume
-    rate = particle_mass * np.diff(data["particle"]) / data["deltaT"][1:]
-    residual = np.abs(rate - (-data["dpdz"][1:] * volume - weight)) / weight
+    residual, _ = momentum_balance(params, data)
     # At solid fraction 0.245 the balance holds to about 5e-3 of the weight
     # without the stress too (with no collisions and only drag, pressure
     # gradient and weight: 4.5e-3); a stress that does not sum to zero over

@@ -14,22 +14,26 @@ namespace Foam
 namespace particleStressForceDetail
 {
 
-//- A coefficient sub-dictionary of the force, or a FatalIOError naming it
-inline const dictionary& requiredSubDict
+//- The force's coefficients, checked: its own dictionary (not the bare
+//  keyword), no unknown keyword, a particleStressModel sub-dictionary
+inline const dictionary& stressCoeffs
 (
     const dictionary& dict,
-    const word& forceType,
-    const word& name
+    const word& forceType
 )
 {
-    if (dict.dictName() != forceType || !dict.isDict(name))
+    const dictionary& coeffs = particleForceCoeffs
+    (
+        dict, forceType, {"particleStressModel", "maxWaveCourant"}
+    );
+    if (!coeffs.isDict("particleStressModel"))
     {
         FatalIOErrorInFunction(dict)
             << "The " << forceType << " particle force needs its own"
-            << " dictionary with a sub-dictionary " << name
+            << " dictionary with a sub-dictionary particleStressModel"
             << " (see ParticleStressForce.H)" << exit(FatalIOError);
     }
-    return dict.subDict(name);
+    return coeffs;
 }
 
 
@@ -70,10 +74,8 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     (
         ParticleStressModel::New
         (
-            particleStressForceDetail::requiredSubDict
-            (
-                dict, typeName, "particleStressModel"
-            )
+            particleStressForceDetail::stressCoeffs(dict, typeName)
+               .subDict("particleStressModel")
         )
     ),
     maxWaveCourant_(dict.template getOrDefault<scalar>("maxWaveCourant", 1)),
@@ -82,9 +84,6 @@ Foam::ParticleStressForce<CloudType>::ParticleStressForce
     meanAcceleration_(Zero),
     startAcceleration_()
 {
-    // Unknown keywords (typos) stop with the dictionary and keyword named
-    particleForceCoeffs(dict, typeName, {"particleStressModel", "maxWaveCourant"});
-
     if (!(maxWaveCourant_ > 0))
     {
         FatalIOErrorInFunction(dict)
