@@ -1,0 +1,135 @@
+"""Seed 000's answer (issue 13): the V-cluster width against the mean solid
+fraction (Fig. 5) and the relaxation distance (Fig. 6), V against inverse-V
+velocities (Fig. 3), and whether the answer follows the box and the grid.
+
+The matrix: Table 1's three particle sizes (61.3, 200, 500 um at superficial
+velocities 0.6, 2 and 5 m/s), each at several mean solid fractions, in a
+box scaled with sqrt(l_R) from half of Fig. 2's (0.1 x 0.125 m for 61.3 um;
+the presets' boxes halved each way) at 40 x 40 cells: the cell size of the
+presets and of Fig. 2, a quarter of their cells.  Every run lasts the same
+number of relaxation times tau_R = v_t/g, samples its cell fields every
+tau_R/2 and writes a restart every 10 tau_R.
+
+The grid variants break the coupling between the cell size and sqrt(l_R)
+that the scaled boxes impose: for two sizes the same box at half and at
+twice the cells (20 x 20 and 80 x 80), at the same parcels per cell.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from .physics import relaxation_distance, terminal_velocity
+from .riser import PRESETS, RiserParameters
+from .runs import RunSpec
+from .sweep import SweepError, estimated_cost
+
+__all__ = ["SIZES", "CampaignRun", "campaign_specs"]
+
+STUDY = "cluster_campaign"
+
+#: Table 1: diameter [m] and superficial gas velocity [m/s] by name
+SIZES: dict[str, tuple[float, float]] = {"d61um": (61.3e-6, 0.6), "d200um": (200e-6, 2.0), "d500um": (500e-6, 5.0)}
+
+#: Mean solid fractions by default (Fig. 2 is at 0.004)
+DEFAULT_FRACTIONS: tuple[float, ...] = (0.002, 0.004, 0.01)
+
+#: Extra fractions for the cheapest size: where the model stops being valid
+EXTRA_FRACTIONS: dict[str, tuple[float, ...]] = {"d61um": (0.02,)}
+
+#: Sizes and the fraction at which the grid variants run, and their cells
+GRID_VARIANTS: dict[str, tuple[float, tuple[int, ...]]] = {"d61um": (0.004, (20, 80)), "d200um": (0.004, (20, 80))}
+
+REFERENCE_BOX = (0.1, 0.125)  # m, 61.3 um: half of Fig. 2's box each way
+REFERENCE_CELLS = 40
+PARCELS_PER_CELL = 12
+MAX_COLLISION_PROBABILITY = 0.2
+GRAVITY = 9.81
+
+
+@dataclass(frozen=True)
+class CampaignRun:
+    size: str
+    solid_fraction: float
+    cells: int = REFERENCE_CELLS
+
+    @property
+    def name(self) -> str:
+        return f"{self.size}-alpha{self.solid_fraction:g}-cells{self.cells}"
+
+
+def _l_r(diameter: float) -> float:
+    base = PRESETS["d61um"]
+    v_t = terminal_velocity(diameter, base.particle_density, base.gas_density, base.gas_viscosity)
+    return relaxation_distance(v_t, GRAVITY)
+
+
+def params_for(run: CampaignRun, relaxation_times: float, parcels_per_cell: float,
+               max_collision_probability: float) -> tuple[RiserParameters, float]:
+    """The riser parameters of ``run`` and its snapshot interval [s]."""
+    diameter, superficial = SIZES[run.size]
+    scale = math.sqrt(_l_r(diameter) / _l_r(SIZES["d61um"][0]))
+    base = PRESETS["d61um"]
+    v_t = terminal_velocity(diameter, base.particle_density, base.gas_density, base.gas_viscosity)
+    tau_r = v_t / GRAVITY
+    params = dataclasses.replace(
+        base, diameter=diameter, superficial_velocity=superficial, solid_fraction=run.solid_fraction,
+        width=round(REFERENCE_BOX[0] * scale, 4), height=round(REFERENCE_BOX[1] * scale, 4),
+        ny=run.cells, nz=run.cells, parcels=int(round(parcels_per_cell * run.cells**2)),
+        max_collision_probability=max_collision_probability,
+        end_time=round(relaxation_times * tau_r, 4), write_interval=round(10 * tau_r, 4),
+        max_delta_t=min(2e-3, round(tau_r / 10, 6)),
+    )
+    return params, round(tau_r / 2, 5)
+
+
+def campaign_specs(
+    sizes: Sequence[str] = tuple(SIZES),
+    fractions: dict[str, Sequence[float]] | None = None,
+    grid_variants: dict[str, tuple[float, Sequence[int]]] | None = None,
+    *,
+    relaxation_times: float = 100.0,
+    parcels_per_cell: float = PARCELS_PER_CELL,
+    max_collision_probability: float = MAX_COLLISION_PROBABILITY,
+    cells: int = REFERENCE_CELLS,
+) -> tuple[list[RunSpec], dict[str, CampaignRun]]:
+    """The campaign's runs, cheapest first, and what each one is."""
+    unknown = [s for s in sizes if s not in SIZES]
+    if unknown:
+        raise SweepError(f"{STUDY}: unknown particle size {unknown[0]!r} (sizes: {', '.join(SIZES)})")
+    if not sizes:
+        raise SweepError(f"{STUDY}: no particle sizes")
+    if parcels_per_cell < 1:
+        raise SweepError(f"{STUDY}: {parcels_per_cell:g} parcels per cell is below one")
+    if not relaxation_times > 0:
+        raise SweepError(f"{STUDY}: the run length must be positive, not {relaxation_times:g} tau_R")
+    if fractions is None:
+        fractions = {s: DEFAULT_FRACTIONS + EXTRA_FRACTIONS.get(s, ()) for s in sizes}
+    if grid_variants is None:
+        grid_variants = {s: v for s, v in GRID_VARIANTS.items() if s in sizes}
+    runs: dict[str, CampaignRun] = {}
+    for size in sizes:
+        for alpha in fractions.get(size, ()):
+            if not 0 < alpha < 0.64:
+                raise SweepError(f"{STUDY}: mean solid fraction {alpha:g} is impossible (it must be in (0, 0.64))")
+            run = CampaignRun(size, float(alpha), cells)
+            runs[run.name] = run
+    for size, (alpha, variant_cells) in grid_variants.items():
+        if size not in SIZES:
+            raise SweepError(f"{STUDY}: unknown particle size {size!r} in the grid variants")
+        if not 0 < alpha < 0.64:
+            raise SweepError(f"{STUDY}: mean solid fraction {alpha:g} is impossible (it must be in (0, 0.64))")
+        for n in variant_cells:
+            if n < 2:
+                raise SweepError(f"{STUDY}: {n} cells is too few")
+            run = CampaignRun(size, float(alpha), int(n))
+            runs[run.name] = run
+    specs = []
+    for name, run in runs.items():
+        params, snapshot = params_for(run, relaxation_times, parcels_per_cell, max_collision_probability)
+        specs.append(RunSpec(name, params, snapshot))
+    specs.sort(key=estimated_cost)
+    return specs, runs

@@ -1,0 +1,343 @@
+"""Results of seed 000's campaign: Figs. 5 and 6 with the fitted exponent, the
+grid variants, V against inverse-V velocities, slip against clustering
+degree, and every run's cost.
+
+Each run is one point: its V-cluster width as the geometric mean over the
+steady window (the batch mean of ln d_cl, 10 batches) with its 95 %
+interval, and the median and 10-90 % range of all its V clusters for the
+seed's ranges.  The exponent k of d_cl = C l_R^k is the weighted
+least-squares line in log-log through the runs at the reference grid, with
+the scatter between runs estimated from the residuals (runs at different
+solid fractions scatter about the law), so its interval covers both.
+
+Cluster thresholds are in cells by default (``ClusterOptions``: at least 4
+cells, at least 3 rows for a shape).  For the grid variants the clusters are
+found a second time with the same thresholds in metres, i.e. scaled to the
+reference grid's cell (4 reference cells of area, 3 reference rows), so a
+change of d_cl with the grid can be told apart from a change of what the
+detection drops.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .campaign import REFERENCE_CELLS, CampaignRun, _l_r, SIZES
+from .clusters import ClusterOptions
+from .figures import _figure, _save
+from .powerlaw import fit_power_law
+from .runs import RunSpec
+from .runstats import StatisticsError, analyse_finished_run, clean_json
+
+__all__ = ["metric_options", "power_law_of", "write_results"]
+
+SEED_EXPONENT = 0.5
+COLOURS = {"d61um": "tab:blue", "d200um": "tab:red", "d500um": "tab:green"}
+
+
+def metric_options(cells: int, reference_cells: int = REFERENCE_CELLS) -> ClusterOptions:
+    """The default thresholds in metres: 4 reference cells of area and 3 reference rows, on ``cells``."""
+    base = ClusterOptions()
+    scale = cells / reference_cells
+    return ClusterOptions(min_cells=max(1, round(base.min_cells * scale**2)), min_rows=max(2, round(base.min_rows * scale)))
+
+
+def _point(result: dict[str, Any]) -> tuple[float, float]:
+    """(geometric mean d_cl, sigma of its log) of one run, from the batch mean of ln d_cl."""
+    s = result["statistics"]["log_d_cl"]
+    value, ci = s.get("value"), s.get("ci95")
+    if value is None or ci is None:
+        return math.nan, math.nan
+    return math.exp(value), ci / 1.96
+
+
+def power_law_of(points: Sequence[tuple[float, float, float]]) -> dict[str, Any] | None:
+    """Fit d_cl = C l_R^k to (l_R, d_cl, sigma of ln d_cl) points; None when too few.
+
+    With three or more points the scatter comes from the residuals; with two,
+    from the points' own intervals (absolute sigma).
+    """
+    pts = [(l, d, s) for l, d, s in points if all(math.isfinite(v) and v > 0 for v in (l, d, s))]
+    if len({l for l, _, _ in pts}) < 2:
+        return None
+    x, y, sigma = (np.array(v) for v in zip(*pts, strict=True))
+    fit = fit_power_law(x, y, sigma, absolute_sigma=len(pts) < 3)
+    summary = fit.summary()
+    summary["points"] = len(pts)
+    summary["seed_exponent_inside_ci95"] = bool(fit.exponent_ci95[0] <= SEED_EXPONENT <= fit.exponent_ci95[1])
+    return summary
+
+
+def _analyse(specs: Sequence[RunSpec], runs_dir: Path, results: Path,
+             say: Callable[[str], None]) -> tuple[dict[str, Any], dict[str, Any]]:
+    per_run: dict[str, Any] = {}
+    metric: dict[str, Any] = {}
+    cells_of = {s.name: s.params.ny for s in specs}
+    for spec in specs:
+        try:
+            r = analyse_finished_run(spec, runs_dir / spec.name, results / "runs" / f"{spec.name}.json")
+            if r is None:
+                continue
+            per_run[spec.name] = r
+            if cells_of[spec.name] != REFERENCE_CELLS:
+                m = analyse_finished_run(spec, runs_dir / spec.name, results / "runs" / f"{spec.name}.metric.json",
+                                         options=metric_options(cells_of[spec.name]))
+                if m is not None:
+                    metric[spec.name] = m
+        except StatisticsError as error:
+            say(f"cluster_campaign: {spec.name}: not analysed: {error}")
+    return per_run, metric
+
+
+def _fmt(v: Any, spec: str = ".3g") -> str:
+    return "–" if v is None or (isinstance(v, float) and not math.isfinite(v)) else format(v, spec)
+
+
+def _pm(s: dict[str, Any], spec: str = ".3g") -> str:
+    return f"{_fmt(s.get('value'), spec)} ± {_fmt(s.get('ci95'), '.2g')}"
+
+
+def _valid(r: dict[str, Any]) -> bool:
+    """Inside the model: no cell clipped at alphacMin in the steady window."""
+    return r.get("clipped_steps", 0) == 0
+
+
+def _fig5(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> Path:
+    figure = _figure((800, 560), 100)
+    ax = figure.add_subplot()
+    for size in SIZES:
+        rows = sorted((runs[n].solid_fraction, r) for n, r in per_run.items()
+                      if runs[n].size == size and runs[n].cells == REFERENCE_CELLS)
+        rows = [(a, r) for a, r in rows if r["d_cl_distribution"]["n_V"] > 0]
+        if not rows:
+            continue
+        a = np.array([x for x, _ in rows])
+        med = np.array([r["d_cl_distribution"]["median"] for _, r in rows]) * 1e3
+        lo = np.array([r["d_cl_distribution"]["p10"] for _, r in rows]) * 1e3
+        hi = np.array([r["d_cl_distribution"]["p90"] for _, r in rows]) * 1e3
+        ax.errorbar(a, med, yerr=[med - lo, hi - med], fmt="o-", capsize=4, color=COLOURS[size],
+                    label=f"{size}: median, 10-90 %")
+        for x, (_, r) in zip(a, rows, strict=True):
+            if not _valid(r):
+                ax.plot([x], [r["d_cl_distribution"]["median"] * 1e3], "x", color="k", ms=10)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"mean solid volume fraction $\bar\alpha_p$")
+    ax.set_ylabel(r"V-cluster width $d_{cl}$ (mm)")
+    ax.set_title("Fig. 5 (x: clipped at alphacMin, outside the model)", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(figure, path, 100)
+
+
+def _fig6(runs: dict[str, CampaignRun], per_run: dict[str, Any], fit: dict[str, Any] | None, path: Path) -> Path:
+    figure = _figure((800, 560), 100)
+    ax = figure.add_subplot()
+    xs = []
+    for name, r in per_run.items():
+        run = runs[name]
+        if run.cells != REFERENCE_CELLS:
+            continue
+        d, sigma = _point(r)
+        if not math.isfinite(d):
+            continue
+        l_r = _l_r(SIZES[run.size][0])
+        xs.append(l_r)
+        jitter = l_r * (1 + 0.08 * math.log(run.solid_fraction / 0.004))
+        ax.errorbar([jitter], [d], yerr=[[d - d * math.exp(-1.96 * sigma)], [d * math.exp(1.96 * sigma) - d]],
+                    fmt="o", color=COLOURS[run.size], capsize=3, mfc="white" if not _valid(r) else COLOURS[run.size])
+        dist = r["d_cl_distribution"]
+        ax.vlines(jitter, dist["p10"], dist["p90"], color=COLOURS[run.size], alpha=0.25, lw=6)
+    if xs:
+        x = np.geomspace(min(xs) / 1.5, max(xs) * 1.5, 50)
+        if fit is not None:
+            k, c = fit["exponent"], fit["prefactor"]
+            ax.plot(x, c * x**k, "k-", label=f"fit: k = {k:.2f} (95 %: {fit['exponent_ci95_low']:.2f} to "
+                                             f"{fit['exponent_ci95_high']:.2f})")
+            mid = math.exp(np.mean(np.log(xs)))
+            ax.plot(x, c * mid**k * (x / mid) ** SEED_EXPONENT, "k:", label="slope 0.5 (seed 000)")
+    for size, colour in COLOURS.items():
+        ax.plot([], [], "o", color=colour, label=size)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"relaxation distance $l_R = v_t^2/g$ (m)")
+    ax.set_ylabel(r"V-cluster width $d_{cl}$ (m): geometric mean, 95 %; band 10-90 %")
+    ax.set_title("Fig. 6 (solid fractions spread left to right; open: clipped)", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(figure, path, 100)
+
+
+def _velocities(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> Path:
+    figure = _figure((900, 500), 100)
+    ax = figure.add_subplot()
+    names = [n for n in sorted(per_run, key=lambda n: (list(SIZES).index(runs[n].size), runs[n].solid_fraction,
+                                                        runs[n].cells))]
+    for i, name in enumerate(names):
+        s = per_run[name]["statistics"]
+        for shape, key, dx, colour in (("V", "velocity_V_relative", -0.15, "tab:green"),
+                                       ("inverse V", "velocity_inverse_V_relative", 0.15, "tab:orange")):
+            v, ci = s[key].get("value"), s[key].get("ci95")
+            if v is None:
+                continue
+            ax.errorbar([i + dx], [v], yerr=[ci or 0], fmt="o", color=colour, capsize=3,
+                        label=shape if i == 0 else None)
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xticks(range(len(names)), names, rotation=60, ha="right", fontsize=7)
+    ax.set_ylabel("cluster vertical particle velocity\nminus the box mean (m/s), 95 %")
+    ax.set_title("Fig. 3: V against inverse-V clusters", fontsize=9)
+    ax.legend(fontsize=8)
+    return _save(figure, path, 100)
+
+
+def _slip(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> Path:
+    figure = _figure((800, 560), 100)
+    ax = figure.add_subplot()
+    for name, r in per_run.items():
+        s = r["statistics"]
+        x, y = s["clustering_degree"], s["slip_velocity"]
+        v_t = _terminal(runs[name])
+        if x.get("value") is None or y.get("value") is None:
+            continue
+        ax.errorbar([x["value"]], [-y["value"] / v_t], xerr=[x.get("ci95") or 0], yerr=[(y.get("ci95") or 0) / v_t],
+                    fmt="o" if runs[name].cells == REFERENCE_CELLS else "s", color=COLOURS[runs[name].size], capsize=3)
+    for size, colour in COLOURS.items():
+        ax.plot([], [], "o", color=colour, label=size)
+    ax.axhline(1, color="k", lw=0.6, ls=":")
+    ax.set_xlabel("clustering degree (share of the solids in clusters)")
+    ax.set_ylabel(r"slip velocity / $v_t$ (steady-window mean, 95 %)")
+    ax.set_title("slip against clustering degree (squares: grid variants)", fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(figure, path, 100)
+
+
+def _terminal(run: CampaignRun) -> float:
+    return math.sqrt(_l_r(SIZES[run.size][0]) * 9.81)
+
+
+def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: Path, results: Path,
+                  say: Callable[[str], None] = print) -> dict[str, Any]:
+    """Analyse the finished runs and write record.json, README.md and the figures into ``results``."""
+    per_run, metric = _analyse(specs, runs_dir, results, say)
+    results.mkdir(parents=True, exist_ok=True)
+
+    def points(names: Sequence[str], source: dict[str, Any]) -> list[tuple[float, float, float]]:
+        out = []
+        for n in names:
+            if n in source:
+                d, s = _point(source[n])
+                out.append((_l_r(SIZES[runs[n].size][0]), d, s))
+        return out
+
+    reference = [n for n in per_run if runs[n].cells == REFERENCE_CELLS]
+    valid_reference = [n for n in reference if _valid(per_run[n])]
+    fits: dict[str, Any] = {
+        "reference grid, every valid run": power_law_of(points(valid_reference, per_run)),
+        "reference grid, every run": power_law_of(points(reference, per_run)),
+    }
+    by_fraction = sorted({runs[n].solid_fraction for n in reference})
+    for alpha in by_fraction:
+        fits[f"reference grid, alpha {alpha:g}"] = power_law_of(
+            points([n for n in reference if runs[n].solid_fraction == alpha], per_run))
+    variant_cells = sorted({runs[n].cells for n in per_run} - {REFERENCE_CELLS})
+    variant_sizes = sorted({runs[n].size for n in per_run if runs[n].cells != REFERENCE_CELLS})
+    for cells in [REFERENCE_CELLS, *variant_cells]:
+        names = [n for n in per_run if runs[n].cells == cells and runs[n].size in variant_sizes
+                 and any(runs[m].cells != REFERENCE_CELLS and runs[m].solid_fraction == runs[n].solid_fraction
+                         for m in per_run)]
+        fits[f"{cells} x {cells} cells (thresholds in cells)"] = power_law_of(points(names, per_run))
+        src = per_run if cells == REFERENCE_CELLS else metric
+        fits[f"{cells} x {cells} cells (thresholds in metres)"] = power_law_of(points(names, src))
+
+    figures = [
+        _fig5(runs, per_run, results / "fig5_size_vs_solid_fraction.png").name,
+        _fig6(runs, per_run, fits["reference grid, every valid run"],
+              results / "fig6_size_vs_relaxation_distance.png").name,
+        _velocities(runs, per_run, results / "fig3_V_inverse_V_velocities.png").name,
+        _slip(runs, per_run, results / "slip_vs_clustering_degree.png").name,
+    ]
+    total_wall = sum(r["wall_time"] for r in per_run.values())
+    document = {
+        "study": "cluster_campaign",
+        "runs_finished": sorted(per_run),
+        "runs_missing": [s.name for s in specs if s.name not in per_run],
+        "power_laws": fits,
+        "total_wall_time": total_wall,
+        "runs": {n: {"size": runs[n].size, "solid_fraction": runs[n].solid_fraction, "cells": runs[n].cells,
+                     "relaxation_distance": _l_r(SIZES[runs[n].size][0]),
+                     **{k: v for k, v in r.items() if k != "series"},
+                     "metric_thresholds": ({k: metric[n][k] for k in ("statistics", "d_cl_distribution")}
+                                           if n in metric else None)}
+                 for n, r in per_run.items()},
+        "figures": figures,
+    }
+    (results / "record.json").write_text(json.dumps(clean_json(document), indent=1, allow_nan=False) + "\n")
+    (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, fits, figures, total_wall))
+    say(f"cluster_campaign: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
+    return document
+
+
+def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: dict[str, Any],
+              metric: dict[str, Any], fits: dict[str, Any], figures: list[str], total_wall: float) -> str:
+    lines = ["# Seed 000's campaign: cluster size against solid fraction and relaxation distance", "",
+             "Made by `studies/cluster_campaign.py` (`dsmcparcel.campaign`, `dsmcparcel.campaign_results`); every "
+             "number is in `record.json`, each run's in `runs/<name>.json` with its parameters, seed, commit and "
+             "wall time.", "",
+             f"Runs finished: {len(per_run)} of {len(specs)}; their wall time {total_wall / 3600:.2f} h.", "",
+             "## Power law d_cl = C l_R^k", "",
+             "| runs | points | k | 95 % interval | seed's 0.5 inside | reduced chi2 |", "|---|---|---|---|---|---|"]
+    for label, fit in fits.items():
+        if fit is None:
+            lines.append(f"| {label} | – | not enough runs | | | |")
+            continue
+        lines.append(f"| {label} | {fit['points']} | {fit['exponent']:.3f} | {fit['exponent_ci95_low']:.3f} to "
+                     f"{fit['exponent_ci95_high']:.3f} | {'yes' if fit['seed_exponent_inside_ci95'] else 'no'} | "
+                     f"{_fmt(fit['reduced_chi2'])} |")
+    lines += ["", "## Runs", "",
+              "| run | parcels | window (tau_R) | steady (variance, slip) | V clusters | d_cl geometric mean (m) | "
+              "d_cl median, 10-90 % (m) | d_cl median, 10-90 % (cells) | d_cl median, thresholds in metres (m) | "
+              "max cell alpha_p | clipped steps | wall (h) |",
+              "|" + "---|" * 12]
+    for spec in specs:
+        r = per_run.get(spec.name)
+        if r is None:
+            lines.append(f"| {spec.name} | {spec.params.parcels} | not finished |" + " |" * 9)
+            continue
+        d, sigma = _point(r)
+        dist = r["d_cl_distribution"]
+        w = r["window"]
+        m = metric.get(spec.name, {}).get("d_cl_distribution", {})
+        lines.append(
+            f"| {spec.name} | {spec.params.parcels} | {w['length_tau_R']:.0f} | "
+            f"{'yes' if w['steady']['normalised_variance']['steady'] else 'no'}, "
+            f"{'yes' if w['steady']['slip_velocity']['steady'] else 'no'} | {dist['n_V']} | "
+            f"{_fmt(d)} (×/÷ {_fmt(math.exp(1.96 * sigma) if math.isfinite(sigma) else math.nan)}) | "
+            f"{_fmt(dist['median'])}, {_fmt(dist['p10'])}-{_fmt(dist['p90'])} | "
+            f"{_fmt(dist['median_cells'])}, {_fmt(dist['p10_cells'])}-{_fmt(dist['p90_cells'])} | "
+            f"{_fmt(m.get('median')) if m else '(reference grid)'} | {_fmt(r['max_cell_solid_fraction'])} | "
+            f"{r['clipped_steps']} | {r['wall_time'] / 3600:.2f} |")
+    lines += ["", "## V against inverse-V clusters (Fig. 3)", "",
+              "| run | V: velocity (m/s) | V: minus box mean | V clusters | inverse V: velocity (m/s) | "
+              "inverse V: minus box mean | inverse-V clusters |", "|---|---|---|---|---|---|---|"]
+    for name, r in per_run.items():
+        s = r["statistics"]
+        lines.append(f"| {name} | {_pm(s['velocity_V'])} | {_pm(s['velocity_V_relative'])} | "
+                     f"{s['velocity_V'].get('n_clusters', 0)} | {_pm(s['velocity_inverse_V'])} | "
+                     f"{_pm(s['velocity_inverse_V_relative'])} | {s['velocity_inverse_V'].get('n_clusters', 0)} |")
+    lines += ["", "## Slip against clustering degree", "",
+              "| run | slip (m/s) | clustering degree | normalised variance | driving gradient (Pa/m) |",
+              "|---|---|---|---|---|"]
+    for name, r in per_run.items():
+        s = r["statistics"]
+        lines.append(f"| {name} | {_pm(s['slip_velocity'])} | {_pm(s['clustering_degree'])} | "
+                     f"{_pm(s['normalised_variance'])} | {_pm(s['driving_gradient'], '.4g')} |")
+    lines += ["", "Values are batch means over each run's steady window (10 batches) with 95 % intervals.", "",
+              "## Figures", ""] + [f"![{f}]({f})" for f in figures] + [""]
+    return "\n".join(lines)

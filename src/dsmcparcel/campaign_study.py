@@ -1,0 +1,65 @@
+"""``studies/cluster_campaign.py``: run seed 000's campaign (dsmcparcel.campaign) and write its results."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .campaign import DEFAULT_FRACTIONS, MAX_COLLISION_PROBABILITY, PARCELS_PER_CELL, SIZES, STUDY, campaign_specs
+from .openfoam import PROJECT_DIR
+from .sweep import SweepError, run_matrix
+
+RUNS = PROJECT_DIR / "run" / STUDY
+RESULTS = PROJECT_DIR / "studies" / "results" / STUDY
+
+
+def _numbers(text: str) -> list[float]:
+    try:
+        return [float(v) for v in text.split(",") if v.strip()]
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(f"{text!r}: {error}") from error
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="studies/cluster_campaign.py", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--sizes", default=",".join(SIZES), help=f"particle sizes (default {','.join(SIZES)})")
+    p.add_argument("--fractions", type=_numbers, default=None,
+                   help="mean solid fractions for every size (default "
+                        f"{','.join(f'{a:g}' for a in DEFAULT_FRACTIONS)}, and 0.02 for d61um)")
+    p.add_argument("--no-grid-variants", action="store_true", help="leave out the 20x20 and 80x80 variants")
+    p.add_argument("--relaxation-times", type=float, default=100.0, help="run length in tau_R (default 100)")
+    p.add_argument("--parcels-per-cell", type=float, default=PARCELS_PER_CELL,
+                   help=f"parcels per cell (default {PARCELS_PER_CELL})")
+    p.add_argument("--max-collision-probability", type=float, default=MAX_COLLISION_PROBABILITY,
+                   help=f"collision time-step limit (default {MAX_COLLISION_PROBABILITY})")
+    p.add_argument("--cells", type=int, default=40, help="cells across and along the box (default 40)")
+    p.add_argument("--np", type=int, default=1, dest="ranks", help="ranks per run (decomposed when > 1)")
+    p.add_argument("--jobs", type=int, default=1, help="runs at once (default 1)")
+    p.add_argument("--runs", type=Path, default=RUNS, help=f"case folders (default {RUNS})")
+    p.add_argument("--results", type=Path, default=RESULTS, help=f"committed results (default {RESULTS})")
+    p.add_argument("--analyse", action="store_true", help="do not run: (re)write the results of the finished runs")
+    p.add_argument("--progress-interval", type=float, default=60.0, help="seconds between progress lines")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        sizes = [s.strip() for s in args.sizes.split(",") if s.strip()]
+        fractions = {s: args.fractions for s in sizes} if args.fractions is not None else None
+        specs, runs = campaign_specs(
+            sizes, fractions, {} if args.no_grid_variants else None,
+            relaxation_times=args.relaxation_times, parcels_per_cell=args.parcels_per_cell,
+            max_collision_probability=args.max_collision_probability, cells=args.cells)
+        if not args.analyse:
+            run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
+                       progress_interval=args.progress_interval, say=lambda line: print(line, flush=True))
+    except SweepError as error:
+        print(error, file=sys.stderr)
+        return 2
+    from .campaign_results import write_results
+
+    write_results(specs, runs, args.runs, args.results, say=lambda line: print(line, flush=True))
+    return 0

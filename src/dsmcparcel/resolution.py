@@ -1,0 +1,128 @@
+"""The riser's error against its run time (issue 14): parcels per cell, cells,
+the collision time-step limit, the random seed and the box, one axis at a
+time around a reference run.
+
+The reference is seed 000's 61.3 um riser at its mean solid fraction 0.004
+(Table 1) in half of Fig. 2's box each way (0.1 x 0.125 m, 40 x 40 cells:
+Fig. 2's cell size), 25 parcels per cell, ``maxCollisionProbability`` 0.2,
+seed 1.  The ``box`` axis doubles the box (Fig. 2's own, 80 x 80 cells) at
+the same cells and parcels per cell, to show whether the half box changes
+the statistics.  A run is named for its setting, so the reference is one
+run shared by every axis.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from .riser import PRESETS, RiserParameters
+from .runs import RunSpec
+from .sweep import SweepError, estimated_cost
+
+__all__ = ["AXES", "DEFAULT_VALUES", "Setting", "study_specs"]
+
+STUDY = "riser_resolution"
+
+#: Sweep axes and the reference value of each
+AXES: dict[str, float] = {
+    "parcels_per_cell": 25,
+    "cells": 40,
+    "max_collision_probability": 0.2,
+    "seed": 1,
+    "box": 1,
+}
+
+#: The values each axis takes by default
+DEFAULT_VALUES: dict[str, tuple[float, ...]] = {
+    "parcels_per_cell": (6, 12, 25, 50, 100, 200, 400),
+    "cells": (20, 40, 80, 160),
+    "max_collision_probability": (0.05, 0.1, 0.2, 0.4),
+    "seed": (1, 2, 3, 4, 5),
+    "box": (1, 2),
+}
+
+#: Reference box (half of Fig. 2's each way) and its cells
+REFERENCE_WIDTH = 0.1
+REFERENCE_HEIGHT = 0.125
+
+
+@dataclass(frozen=True)
+class Setting:
+    parcels_per_cell: float = AXES["parcels_per_cell"]
+    cells: int = int(AXES["cells"])
+    max_collision_probability: float = AXES["max_collision_probability"]
+    seed: int = int(AXES["seed"])
+    box: int = int(AXES["box"])
+
+    @property
+    def name(self) -> str:
+        return (f"ppc{self.parcels_per_cell:g}-cells{self.cells}-P{self.max_collision_probability:g}"
+                f"-seed{self.seed}-box{self.box}")
+
+    def params(self, end_time: float, write_interval: float) -> RiserParameters:
+        n = self.cells * self.box
+        return dataclasses.replace(
+            PRESETS["d61um"],
+            width=REFERENCE_WIDTH * self.box, height=REFERENCE_HEIGHT * self.box, ny=n, nz=n,
+            parcels=int(round(self.parcels_per_cell * n * n)),
+            max_collision_probability=self.max_collision_probability, seed=self.seed,
+            end_time=end_time, write_interval=write_interval,
+        )
+
+
+def _check_values(axis: str, values: Sequence[float]) -> None:
+    if axis not in AXES:
+        raise SweepError(f"{STUDY}: unknown axis {axis!r} (axes: {', '.join(AXES)})")
+    if not values:
+        raise SweepError(f"{STUDY}: axis {axis} has an empty list of values")
+    for v in values:
+        bad = {
+            "parcels_per_cell": v < 1,
+            "cells": v < 2 or v != int(v),
+            "max_collision_probability": not 0 < v <= 1,
+            "seed": v < 0 or v != int(v),
+            "box": v < 1 or v != int(v),
+        }[axis]
+        if bad:
+            what = {"parcels_per_cell": "at least one parcel per cell",
+                    "cells": "a whole number of cells, at least 2",
+                    "max_collision_probability": "in (0, 1]",
+                    "seed": "a non-negative whole number",
+                    "box": "a whole number of reference boxes, at least 1"}[axis]
+            raise SweepError(f"{STUDY}: axis {axis} value {v:g} is not {what}")
+
+
+def study_specs(
+    axes: dict[str, Sequence[float]] | None = None,
+    *,
+    end_time: float = 2.0,
+    write_interval: float = 0.25,
+    snapshot_interval: float = 0.01,
+    reference: Setting = Setting(),
+) -> tuple[list[RunSpec], dict[str, list[str]]]:
+    """The runs (cheapest first) and, per axis, the run names along it in axis order."""
+    axes = dict(DEFAULT_VALUES if axes is None else axes)
+    for axis, values in axes.items():
+        _check_values(axis, values)
+    settings: dict[str, Setting] = {}
+    along: dict[str, list[str]] = {}
+    for axis, values in axes.items():
+        names = []
+        for v in sorted(values):
+            kind = type(getattr(reference, axis))
+            setting = dataclasses.replace(reference, **{axis: kind(v)})
+            settings[setting.name] = setting
+            names.append(setting.name)
+        along[axis] = names
+    try:
+        specs = [RunSpec(name, s.params(end_time, write_interval), snapshot_interval) for name, s in settings.items()]
+    except ValueError as error:
+        raise SweepError(f"{STUDY}: {error}") from error
+    specs.sort(key=estimated_cost)
+    return specs, along
+
+
+def setting_of(name: str, specs: Iterable[RunSpec]) -> RunSpec:
+    return next(s for s in specs if s.name == name)

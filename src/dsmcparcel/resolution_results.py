@@ -1,0 +1,289 @@
+"""Results of the riser's resolution study: per-run statistics, errors per axis, plots, tables.
+
+For each axis the converged value of a statistic is the finest run of the
+axis (most parcels per cell, most cells, smallest collision probability,
+largest box) or, where its three finest runs show an order (both
+differences larger than their statistical uncertainty and of one sign),
+the Richardson extrapolation from them.  A run's error against it is split
+into the statistical part (the 95 % interval of the difference, from the two
+runs' batch-means intervals) and the rest, which is told only where the
+difference exceeds the statistical part.  The seed axis has no finest run:
+its spread is the run-to-run scatter that the batch-means interval of one
+run should cover.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .figures import _figure, _save
+from .runs import RunSpec
+from .runstats import StatisticsError, analyse_finished_run, clean_json
+
+__all__ = ["STATISTICS", "axis_errors", "cheapest_within", "write_results"]
+
+#: What the study reports, with its label and unit
+STATISTICS: dict[str, tuple[str, str]] = {
+    "slip_velocity": ("slip velocity", "m/s"),
+    "normalised_variance": ("normalised solid-fraction variance", "-"),
+    "relative_variance": ("solid-fraction variance / mean^2", "-"),
+    "driving_gradient": ("driving pressure gradient", "Pa/m"),
+    "clustering_degree": ("clustering degree", "-"),
+    "clusters_per_area": ("clusters per area", "1/m2"),
+    "d_cl": ("V-cluster width d_cl", "m"),
+}
+
+#: The direction in which each axis is finer
+FINER: dict[str, Callable[[float], float]] = {
+    "parcels_per_cell": lambda v: v,
+    "cells": lambda v: v,
+    "max_collision_probability": lambda v: -v,
+    "box": lambda v: v,
+}
+
+TOLERANCE = 0.05
+
+
+
+def _value(stats: dict[str, Any], name: str) -> tuple[float, float]:
+    s = stats["statistics"].get(name, {})
+    value, ci = s.get("value"), s.get("ci95")
+    return (math.nan if value is None else float(value), math.nan if ci is None else float(ci))
+
+
+def richardson(values: Sequence[float], cis: Sequence[float], ratios: Sequence[float]) -> dict[str, float] | None:
+    """Extrapolation from three runs, coarse to fine, refined by ``ratios`` (two) each time.
+
+    Only where both differences exceed their 95 % statistical uncertainty and
+    have one sign, and the observed order is positive: else None.
+    """
+    a, b, c = values
+    d1, d2 = b - a, c - b
+    u1, u2 = math.hypot(cis[0], cis[1]), math.hypot(cis[1], cis[2])
+    if not (abs(d1) > u1 and abs(d2) > u2 and d1 * d2 > 0 and abs(d2) < abs(d1)):
+        return None
+    r = math.sqrt(ratios[0] * ratios[1])
+    order = math.log(abs(d1) / abs(d2)) / math.log(r)
+    limit = c + d2 / (ratios[1] ** order - 1)
+    return {"order": order, "value": limit}
+
+
+def axis_errors(along: dict[str, list[str]], per_run: dict[str, dict[str, Any]],
+                axis_values: dict[str, dict[str, float]]) -> dict[str, Any]:
+    """For each axis and statistic: the converged value and every run's error against it."""
+    out: dict[str, Any] = {}
+    for axis, names in along.items():
+        names = [n for n in names if n in per_run]
+        if axis == "seed":
+            out[axis] = {}
+            for stat in STATISTICS:
+                values = np.array([_value(per_run[n], stat)[0] for n in names])
+                values = values[np.isfinite(values)]
+                cis = np.array([_value(per_run[n], stat)[1] for n in names])
+                mean = float(values.mean()) if len(values) else math.nan
+                sd = float(values.std(ddof=1)) if len(values) > 1 else math.nan
+                out[axis][stat] = {"runs": names, "mean": mean, "sd": sd,
+                                   "relative_sd": sd / abs(mean) if mean else math.nan,
+                                   "mean_ci95_of_one_run": float(np.nanmean(cis)) if len(cis) else math.nan}
+            continue
+        ordered = sorted(names, key=lambda n: FINER[axis](axis_values[n][axis]))
+        out[axis] = {}
+        if not ordered:
+            continue
+        for stat in STATISTICS:
+            vals = [_value(per_run[n], stat) for n in ordered]
+            finest_value, finest_ci = vals[-1]
+            converged, source, order = finest_value, "finest run", math.nan
+            if len(ordered) >= 3:
+                xs = [axis_values[n][axis] for n in ordered[-3:]]
+                ratios = [abs(FINER[axis](xs[1]) / FINER[axis](xs[0])), abs(FINER[axis](xs[2]) / FINER[axis](xs[1]))]
+                rich = richardson([v for v, _ in vals[-3:]], [c for _, c in vals[-3:]], ratios)
+                if rich is not None:
+                    converged, source, order = rich["value"], "Richardson extrapolation", rich["order"]
+            rows = []
+            for n, (v, ci) in zip(ordered, vals, strict=True):
+                diff = v - converged
+                stat_part = math.hypot(ci, finest_ci) if n != ordered[-1] else ci
+                scale = abs(converged) if converged else math.nan
+                rows.append({
+                    "run": n, "value": axis_values[n][axis], "statistic": v, "ci95": ci,
+                    "error": abs(diff) / scale, "statistical_part": stat_part / scale,
+                    "discretisation_part": abs(diff) / scale if abs(diff) > stat_part else None,
+                })
+            out[axis][stat] = {"converged": converged, "source": source, "order": order,
+                               "finest_relative_ci95": finest_ci / abs(finest_value) if finest_value else math.nan,
+                               "runs": rows}
+    return out
+
+
+def cheapest_within(errors: dict[str, Any], wall: dict[str, float], stat: str,
+                    tolerance: float = TOLERANCE) -> dict[str, Any]:
+    """Per axis, the cheapest run within ``tolerance`` of the converged value, if the axis can tell."""
+    answer: dict[str, Any] = {}
+    for axis, by_stat in errors.items():
+        if axis == "seed" or stat not in by_stat:
+            continue
+        entry = by_stat[stat]
+        if not entry["finest_relative_ci95"] < tolerance:
+            answer[axis] = {"verdict": "undecided", "why": f"the finest run's own 95 % interval is "
+                            f"{100 * entry['finest_relative_ci95']:.1f}% of its value"}
+            continue
+        ok = [r for r in entry["runs"] if r["error"] + r["statistical_part"] <= tolerance]
+        if not ok:
+            answer[axis] = {"verdict": "not converged", "why": "no run of the axis is within "
+                            f"{100 * tolerance:.0f}% of {entry['source']}"}
+            continue
+        best = min(ok, key=lambda r: wall.get(r["run"], math.inf))
+        answer[axis] = {"verdict": "converged", "run": best["run"], "value": best["value"],
+                        "error": best["error"], "wall_time": wall.get(best["run"], math.nan)}
+    return answer
+
+
+def _fmt(v: Any, spec: str = ".4g") -> str:
+    return "–" if v is None or (isinstance(v, float) and not math.isfinite(v)) else format(v, spec)
+
+
+def _plot(stat: str, errors: dict[str, Any], wall: dict[str, float], path: Path) -> Path:
+    figure = _figure((760, 520), 100)
+    ax = figure.add_subplot()
+    label, _ = STATISTICS[stat]
+    for axis, by_stat in errors.items():
+        if stat not in by_stat:
+            continue
+        if axis == "seed":
+            entry = by_stat[stat]
+            if math.isfinite(entry["relative_sd"]):
+                ax.axhline(entry["relative_sd"], color="grey", ls=":", label=f"seed spread (1 sd, {len(entry['runs'])} runs)")
+            continue
+        rows = [r for r in by_stat[stat]["runs"] if math.isfinite(r["error"]) and r["run"] in wall]
+        if not rows:
+            continue
+        x = [wall[r["run"]] for r in rows]
+        y = [max(r["error"], 1e-4) for r in rows]
+        yerr = [r["statistical_part"] for r in rows]
+        ax.errorbar(x, y, yerr=[np.minimum(yerr, np.array(y) * 0.999), yerr], marker="o", capsize=3,
+                    label=f"{axis} (against {by_stat[stat]['source']})")
+        for xi, yi, r in zip(x, y, rows, strict=True):
+            ax.annotate(f"{r['value']:g}", (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    ax.axhline(TOLERANCE, color="k", lw=0.8, ls="--", label="5%")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wall time of the run (s)")
+    ax.set_ylabel(f"relative error of the {label}")
+    ax.legend(fontsize=7)
+    return _save(figure, path, 100)
+
+
+def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: Path, results: Path,
+                  say: Callable[[str], None] = print) -> dict[str, Any]:
+    """Analyse the finished runs and write record.json, README.md and the plots into ``results``."""
+    from .resolution import Setting
+
+    per_run: dict[str, dict[str, Any]] = {}
+    for spec in specs:
+        try:
+            analysed = analyse_finished_run(spec, runs / spec.name, results / "runs" / f"{spec.name}.json")
+        except StatisticsError as error:
+            say(f"riser_resolution: {spec.name}: not analysed: {error}")
+            continue
+        if analysed is not None:
+            per_run[spec.name] = analysed
+    axis_values: dict[str, dict[str, float]] = {}
+    for spec in specs:
+        p = spec.params
+        axis_values[spec.name] = {
+            "parcels_per_cell": p.parcels / (p.ny * p.nz), "cells": p.ny / round(p.width / 0.1),
+            "max_collision_probability": p.max_collision_probability, "seed": p.seed,
+            "box": round(p.width / 0.1),
+        }
+    wall = {n: r["wall_time"] for n, r in per_run.items()}
+    errors = axis_errors(along, per_run, axis_values)
+    verdicts = {stat: cheapest_within(errors, wall, stat) for stat in STATISTICS}
+    results.mkdir(parents=True, exist_ok=True)
+    plots = [_plot(stat, errors, wall, results / f"error_{stat}.png").name for stat in STATISTICS]
+    document = {
+        "study": "riser_resolution",
+        "reference": Setting().name,
+        "runs_finished": sorted(per_run),
+        "runs_missing": [s.name for s in specs if s.name not in per_run],
+        "axes": along,
+        "errors": errors,
+        "cheapest_within_5_percent": verdicts,
+        "runs": {n: {k: v for k, v in r.items() if k not in ("series",)} for n, r in per_run.items()},
+        "plots": plots,
+    }
+    (results / "record.json").write_text(json.dumps(clean_json(document), indent=1, allow_nan=False) + "\n")
+    (results / "README.md").write_text(_markdown(specs, per_run, errors, verdicts, plots))
+    say(f"riser_resolution: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
+    return document
+
+
+def _markdown(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]], errors: dict[str, Any],
+              verdicts: dict[str, Any], plots: list[str]) -> str:
+    lines = ["# Riser resolution study: error against run time", "",
+             "Made by `studies/riser_resolution.py` (see its docstring and `dsmcparcel.resolution`); "
+             "every number below is in `record.json`, each run's in `runs/<name>.json` with its parameters, "
+             "seed, commit and wall time.", "",
+             "## Runs", "",
+             "| run | parcels | cells | window (s) | window / tau_R | steady (variance, slip) | "
+             + " | ".join(STATISTICS[s][0] for s in STATISTICS) + " | wall (s) | parcel-steps/s |",
+             "|" + "---|" * (6 + len(STATISTICS) + 2)]
+    for spec in specs:
+        r = per_run.get(spec.name)
+        if r is None:
+            lines.append(f"| {spec.name} | {spec.params.parcels} | {spec.params.ny}x{spec.params.nz} | not finished |"
+                         + " |" * (3 + len(STATISTICS) + 2))
+            continue
+        w = r["window"]
+        st = w["steady"]
+        cells = [f"{_fmt(r['statistics'][s]['value'])} ± {_fmt(r['statistics'][s]['ci95'], '.2g')}" for s in STATISTICS]
+        lines.append(f"| {spec.name} | {spec.params.parcels} | {spec.params.ny}x{spec.params.nz} | "
+                     f"{w['start']:.2f}-{w['end']:.2f} | {w['length_tau_R']:.0f} | "
+                     f"{'yes' if st['normalised_variance']['steady'] else 'no'}, "
+                     f"{'yes' if st['slip_velocity']['steady'] else 'no'} | " + " | ".join(cells)
+                     + f" | {r['wall_time']:.0f} | {_fmt(r['parcel_steps_per_second'], '.3g')} |")
+    lines += ["", "Values are batch means over the steady window (10 batches) with their 95 % intervals.", "",
+              "## Errors per axis", ""]
+    for axis, by_stat in errors.items():
+        if axis == "seed":
+            lines += ["### seed (run-to-run spread)", "", "| statistic | mean | sd | sd / mean | mean 95 % interval of one run |",
+                      "|---|---|---|---|---|"]
+            for stat, e in by_stat.items():
+                lines.append(f"| {STATISTICS[stat][0]} | {_fmt(e['mean'])} | {_fmt(e['sd'], '.3g')} | "
+                             f"{_fmt(e['relative_sd'], '.2%')} | {_fmt(e['mean_ci95_of_one_run'], '.3g')} |")
+            lines.append("")
+            continue
+        if not by_stat:
+            continue
+        lines += [f"### {axis}", "", "| statistic | against | " + " | ".join(
+            f"{r['value']:g}" for r in next(iter(by_stat.values()))["runs"]) + " |",
+                  "|---|---|" + "---|" * len(next(iter(by_stat.values()))["runs"])]
+        for stat, e in by_stat.items():
+            cells = []
+            for r in e["runs"]:
+                disc = "" if r["discretisation_part"] is None else " (disc.)"
+                cells.append(f"{_fmt(r['error'], '.1%')} ± {_fmt(r['statistical_part'], '.1%')}{disc}")
+            src = e["source"] + (f", order {e['order']:.2f}" if e["order"] == e["order"] else "")
+            lines.append(f"| {STATISTICS[stat][0]} | {src} | " + " | ".join(cells) + " |")
+        lines += ["", "Error ± its statistical part (95 %); (disc.) marks a difference larger than the "
+                  "statistical part, i.e. a discretisation error that the runs resolve.", ""]
+    lines += ["## Cheapest setting within 5 % of converged", "",
+              "| statistic | " + " | ".join(a for a in errors if a != "seed") + " |",
+              "|---|" + "---|" * len([a for a in errors if a != "seed"])]
+    for stat, by_axis in verdicts.items():
+        cells = []
+        for axis in (a for a in errors if a != "seed"):
+            v = by_axis.get(axis, {})
+            if v.get("verdict") == "converged":
+                cells.append(f"{v['value']:g} ({v['wall_time']:.0f} s)")
+            else:
+                cells.append(f"{v.get('verdict', '–')}: {v.get('why', '')}")
+        lines.append(f"| {STATISTICS[stat][0]} | " + " | ".join(cells) + " |")
+    lines += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots] + [""]
+    return "\n".join(lines)

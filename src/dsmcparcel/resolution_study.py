@@ -1,0 +1,62 @@
+"""``studies/riser_resolution.py``: run the sweep of dsmcparcel.resolution and write its results."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .openfoam import PROJECT_DIR
+from .resolution import AXES, DEFAULT_VALUES, STUDY, study_specs
+from .sweep import SweepError, run_matrix
+
+RUNS = PROJECT_DIR / "run" / STUDY
+RESULTS = PROJECT_DIR / "studies" / "results" / STUDY
+
+
+def _axis(text: str) -> tuple[str, list[float]]:
+    if "=" not in text:
+        raise argparse.ArgumentTypeError(f"--axis {text!r}: write AXIS=v1,v2,... (axes: {', '.join(AXES)})")
+    axis, _, values = text.partition("=")
+    try:
+        numbers = [float(v) for v in values.split(",") if v.strip()]
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(f"--axis {text!r}: {error}") from error
+    return axis.strip(), numbers
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="studies/riser_resolution.py", description=__doc__)
+    defaults = "; ".join(f"{a}=" + ",".join(f"{v:g}" for v in vs) for a, vs in DEFAULT_VALUES.items())
+    p.add_argument("--axis", type=_axis, action="append", default=None,
+                   help=f"AXIS=v1,v2,...: sweep only these axes, with these values (default: {defaults})")
+    p.add_argument("--end-time", type=float, default=2.0, help="simulated time of every run [s] (default 2)")
+    p.add_argument("--write-interval", type=float, default=0.25, help="restart writes [s] (default 0.25)")
+    p.add_argument("--snapshot-interval", type=float, default=0.01,
+                   help="cluster-analysis samples [s] (default 0.01, about tau_R/2)")
+    p.add_argument("--np", type=int, default=1, dest="ranks", help="ranks per run (decomposed when > 1)")
+    p.add_argument("--jobs", type=int, default=1, help="runs at once (default 1)")
+    p.add_argument("--runs", type=Path, default=RUNS, help=f"case folders (default {RUNS})")
+    p.add_argument("--results", type=Path, default=RESULTS, help=f"committed results (default {RESULTS})")
+    p.add_argument("--analyse", action="store_true", help="do not run: (re)write the results of the finished runs")
+    p.add_argument("--progress-interval", type=float, default=60.0, help="seconds between progress lines")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        axes = dict(args.axis) if args.axis else None
+        specs, along = study_specs(axes, end_time=args.end_time, write_interval=args.write_interval,
+                                   snapshot_interval=args.snapshot_interval)
+        if not args.analyse:
+            run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
+                       progress_interval=args.progress_interval,
+                       say=lambda line: print(line, flush=True))
+    except SweepError as error:
+        print(error, file=sys.stderr)
+        return 2
+    from .resolution_results import write_results
+
+    write_results(specs, along, args.runs, args.results, say=lambda line: print(line, flush=True))
+    return 0

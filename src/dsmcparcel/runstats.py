@@ -1,0 +1,284 @@
+"""The statistics a riser run is made for, over its steady window, with intervals.
+
+From ``riser.dat`` (one line per step, joined across restarts): the slip
+velocity, the normalised solid-fraction variance and the driving pressure
+gradient.  From the cell-field snapshots (``postProcessing/snapshots``,
+see dsmcparcel.runs): the clustering degree, the clusters per unit area,
+the V-cluster width d_cl (Horio & Kuroki's, seed 000 Sec. 3.3) and the mean
+vertical velocity of V and inverse-V clusters (Fig. 3), each with the number
+of clusters behind it.
+
+The steady window starts where the later of the variance's and the slip's
+MSER truncation points falls (dsmcparcel.batchmeans) and runs to the end;
+every value is a batch mean over it (10 batches of equal duration) with its
+95 % interval.  Whether the window is flat within its noise is recorded for
+the variance and the slip.  d_cl enters as the mean over the V clusters of
+each batch (and its logarithm for the power-law fit), so the clusters of one
+strand seen in successive snapshots count once per batch, not as
+independent samples.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pyvista as pv
+
+from .batchmeans import batch_mean, mean_of_batches, mser_start, steadiness
+from .clusters import ClusterOptions, analyse_snapshot
+from .physics import terminal_velocity
+from .runs import SNAPSHOT_DIR, RunSpec, read_record
+
+__all__ = ["RISER_COLUMNS", "FieldSnapshot", "StatisticsError", "analyse_finished_run", "clean_json",
+           "read_riser_series", "read_snapshots", "run_statistics"]
+
+RISER_COLUMNS = ("time", "deltaT", "superficialVelocity", "dpdz", "gasMeanU", "particleMeanU", "slip",
+                 "normalisedVariance", "parcels", "deltaTLimit", "clippedCells")
+
+
+class StatisticsError(Exception):
+    """A run whose outputs cannot be read; the message names the file."""
+
+
+def read_riser_series(case: Path) -> dict[str, np.ndarray]:
+    """riser.dat of every segment of a run, joined: a segment's steps after the next one's start are dropped
+    (the restart computed them again), so each step appears once."""
+    pieces = sorted((case / "postProcessing" / "dsmcParcelFoam").glob("*/riser.dat"),
+                    key=lambda p: float(p.parent.name))
+    if not pieces:
+        raise StatisticsError(f"{case}: no postProcessing/dsmcParcelFoam/*/riser.dat")
+    columns: dict[str, list[np.ndarray]] = {name: [] for name in RISER_COLUMNS}
+    limits: list[np.ndarray] = []
+    for k, path in enumerate(pieces):
+        rows = [line.split() for line in path.read_text().splitlines() if line and not line.startswith("#")]
+        rows = [r for r in rows if len(r) >= len(RISER_COLUMNS)]
+        if not rows:
+            continue
+        upto = float(pieces[k + 1].parent.name) if k + 1 < len(pieces) else math.inf
+        numbers = np.array([[float(v) for j, v in enumerate(r) if j != 9] for r in rows])
+        keep = numbers[:, 0] <= upto * (1 + 1e-12)
+        for j, name in enumerate(n for n in RISER_COLUMNS if n != "deltaTLimit"):
+            columns[name].append(numbers[keep, j])
+        limits.append(np.array([r[9] for r in rows])[keep])
+    series = {name: np.concatenate(v) for name, v in columns.items() if name != "deltaTLimit"}
+    series["deltaTLimit"] = np.concatenate(limits) if limits else np.empty(0, dtype=str)
+    return series
+
+
+@dataclass(frozen=True)
+class FieldSnapshot:
+    time: float
+    alphap: np.ndarray  # (nz, ny)
+    alphac: np.ndarray
+    Up: np.ndarray  # (nz, ny, 3)
+    U: np.ndarray
+
+
+def read_snapshots(case: Path, ny: int, nz: int, width: float, height: float,
+                   t_min: float = -math.inf) -> list[FieldSnapshot]:
+    """The cell-field snapshots of a run from ``t_min`` on, on the (nz, ny) grid."""
+    folder = case / SNAPSHOT_DIR
+    series_files = sorted(folder.glob("*.series"))
+    if not series_files:
+        raise StatisticsError(f"{folder}: no .series index of snapshots")
+    entries = json.loads(series_files[0].read_text())["files"]
+    out = []
+    order: np.ndarray | None = None
+    for entry in entries:
+        t = float(entry["time"])
+        if t < t_min:
+            continue
+        path = folder / entry["name"]
+        if not path.is_file():
+            raise StatisticsError(f"{path}: listed in {series_files[0].name} but missing")
+        blocks = pv.read(path)
+        mesh = blocks[0] if isinstance(blocks, pv.MultiBlock) else blocks
+        while isinstance(mesh, pv.MultiBlock):
+            mesh = mesh[0]
+        if order is None:
+            centres = mesh.cell_centers().points
+            iy = np.clip((centres[:, 1] / (width / ny)).astype(int), 0, ny - 1)
+            iz = np.clip((centres[:, 2] / (height / nz)).astype(int), 0, nz - 1)
+            flat = iz * ny + iy
+            if len(flat) != ny * nz or len(np.unique(flat)) != ny * nz:
+                raise StatisticsError(f"{path}: {len(flat)} cells do not make the {ny} x {nz} grid")
+            order = np.argsort(flat)
+
+        def grid(name: str) -> np.ndarray:
+            if name not in mesh.cell_data:
+                raise StatisticsError(f"{path}: no cell field {name}")
+            values = np.asarray(mesh.cell_data[name], dtype=np.float64)[order]
+            return values.reshape((nz, ny) + values.shape[1:])
+
+        out.append(FieldSnapshot(t, grid("alphap"), grid("alphac"), grid("Up"), grid("U")))
+    return out
+
+
+def _stat(times: np.ndarray, values: np.ndarray, n_batches: int) -> dict[str, float | int]:
+    return batch_mean(times, values, n_batches).as_dict()
+
+
+def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: float | None = None,
+                   options: ClusterOptions = ClusterOptions()) -> dict[str, Any]:
+    """Steady-window statistics of the run in ``case`` (riser parameters ``params``)."""
+    riser = read_riser_series(case)
+    t = riser["time"]
+    v_t = terminal_velocity(params.diameter, params.particle_density, params.gas_density, params.gas_viscosity)
+    tau_r = v_t / 9.81
+    if t_start is None:
+        # the transient ends where both the variance and the slip have settled
+        t_start = max(mser_start(t, riser["normalisedVariance"]), mser_start(t, riser["slip"]))
+    window = t >= t_start
+    tw = t[window]
+    n_cells = params.ny * params.nz
+    ppc = params.parcels / n_cells
+    # var(alphap)/mean^2: the normalised variance times the Poisson value's
+    # (1 - 1/n_cells)/ppc; once clusters form it is set by them, while the
+    # normalised variance grows with the parcels per cell by its definition
+    relative = riser["normalisedVariance"] * (1 - 1 / n_cells) / ppc
+    stats: dict[str, Any] = {
+        "slip_velocity": _stat(tw, riser["slip"][window], n_batches),
+        "normalised_variance": _stat(tw, riser["normalisedVariance"][window], n_batches),
+        "relative_variance": _stat(tw, relative[window], n_batches),
+        "driving_gradient": _stat(tw, riser["dpdz"][window], n_batches),
+    }
+    steady = {name: steadiness(tw, riser[column][window]).as_dict()
+              for name, column in (("normalised_variance", "normalisedVariance"), ("slip_velocity", "slip"))}
+    limits, counts = np.unique(riser["deltaTLimit"][window], return_counts=True)
+
+    snaps = read_snapshots(case, params.ny, params.nz, params.width, params.height, t_min=t_start)
+    dy, dz = params.width / params.ny, params.height / params.nz
+    area = params.width * params.height
+    ts, degree, per_area, variance = [], [], [], []
+    width_rows: list[tuple[float, float]] = []  # (time, d_cl) of every V cluster
+    velocity_rows: dict[str, list[tuple[float, float, float]]] = {"V": [], "inverse-V": []}
+    max_alphap = 0.0
+    for snap in snaps:
+        found = analyse_snapshot(snap.alphap, dy, dz, snap.Up[..., 2], time=snap.time, parcels_per_cell=ppc,
+                                 options=options)
+        ts.append(snap.time)
+        degree.append(found.clustering_degree)
+        per_area.append(found.n_clusters / area)
+        variance.append(found.normalised_variance)
+        max_alphap = max(max_alphap, float(snap.alphap.max()))
+        width_rows += [(snap.time, c.width) for c in found.of_shape("V")]
+        for shape in velocity_rows:
+            velocity_rows[shape] += [(snap.time, c.mean_particle_velocity_z,
+                                      c.mean_particle_velocity_z - found.mean_particle_velocity_z)
+                                     for c in found.of_shape(shape)]
+    ts_arr = np.asarray(ts)
+    stats["clustering_degree"] = _stat(ts_arr, np.asarray(degree), n_batches)
+    stats["clusters_per_area"] = _stat(ts_arr, np.asarray(per_area), n_batches)
+    widths = np.array(width_rows) if width_rows else np.empty((0, 2))
+    stats["d_cl"] = _per_batch_mean(widths, ts_arr, n_batches)
+    stats["log_d_cl"] = _per_batch_mean(np.column_stack([widths[:, 0], np.log(widths[:, 1])])
+                                        if len(widths) else widths, ts_arr, n_batches)
+    for shape, rows in velocity_rows.items():
+        arr = np.array([(r[0], r[1]) for r in rows]) if rows else np.empty((0, 2))
+        rel = np.array([(r[0], r[2]) for r in rows]) if rows else np.empty((0, 2))
+        key = "V" if shape == "V" else "inverse_V"
+        stats[f"velocity_{key}"] = _per_batch_mean(arr, ts_arr, n_batches)
+        stats[f"velocity_{key}_relative"] = _per_batch_mean(rel, ts_arr, n_batches)
+    d = widths[:, 1] if len(widths) else np.empty(0)
+    steps = int(len(t))
+    return {
+        "window": {"start": float(t_start), "end": float(t[-1]), "tau_R": tau_r,
+                   "length_tau_R": float((t[-1] - t_start) / tau_r), "steps": int(window.sum()),
+                   "snapshots": len(snaps), "steady": steady},
+        "statistics": stats,
+        "d_cl_distribution": {
+            "n_V": int(len(d)),
+            "median": float(np.median(d)) if len(d) else math.nan,
+            "p10": float(np.percentile(d, 10)) if len(d) else math.nan,
+            "p90": float(np.percentile(d, 90)) if len(d) else math.nan,
+            "median_cells": float(np.median(d) / dy) if len(d) else math.nan,
+            "p10_cells": float(np.percentile(d, 10) / dy) if len(d) else math.nan,
+            "p90_cells": float(np.percentile(d, 90) / dy) if len(d) else math.nan,
+            "values": [float(x) for x in d],
+        },
+        "cluster_counts": {"V": len(velocity_rows["V"]), "inverse_V": len(velocity_rows["inverse-V"])},
+        "time_step_limits": {str(k): int(c) for k, c in zip(limits, counts, strict=True)},
+        "steps": steps,
+        "max_cell_solid_fraction": max_alphap,
+        "clipped_steps": int(np.count_nonzero(riser["clippedCells"][window] > 0)),
+        "series": _compact_series(riser, ts_arr, np.asarray(degree)),
+    }
+
+
+def _per_batch_mean(rows: np.ndarray, snapshot_times: np.ndarray, n_batches: int) -> dict[str, Any]:
+    """Batch means of per-cluster values: each batch's mean over the clusters seen in it."""
+    if len(rows) == 0 or len(snapshot_times) < 2:
+        return {"value": math.nan, "ci95": math.nan, "n_batches": 0, "lag1": math.nan, "n_clusters": int(len(rows))}
+    edges = np.linspace(snapshot_times[0], snapshot_times[-1], n_batches + 1)
+    which = np.clip(np.searchsorted(edges, rows[:, 0], side="right") - 1, 0, n_batches - 1)
+    means = [rows[which == b, 1].mean() if np.any(which == b) else math.nan for b in range(n_batches)]
+    d = mean_of_batches(means).as_dict()
+    d["n_clusters"] = int(len(rows))
+    return d
+
+
+def _compact_series(riser: dict[str, np.ndarray], ts: np.ndarray, degree: np.ndarray,
+                    points: int = 200) -> dict[str, list[float]]:
+    """Every n-th step of the riser series (for the committed plots), and the clustering degree."""
+    t = riser["time"]
+    pick = np.unique(np.linspace(0, len(t) - 1, min(points, len(t))).astype(int))
+    return {"time": t[pick].tolist(), "slip": riser["slip"][pick].tolist(),
+            "normalised_variance": riser["normalisedVariance"][pick].tolist(),
+            "snapshot_time": ts.tolist(), "clustering_degree": degree.tolist()}
+
+
+#: Raised when what a run's analysis holds changes, so cached analyses are redone
+ANALYSIS_VERSION = 2
+
+
+def clean_json(value: Any) -> Any:
+    """JSON-safe: NaN and infinities become null, numpy scalars plain numbers."""
+    if isinstance(value, dict):
+        return {str(k): clean_json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [clean_json(v) for v in value]
+    if isinstance(value, (np.floating, float)):
+        return float(value) if math.isfinite(value) else None
+    if isinstance(value, np.integer):
+        return int(value)
+    return value
+
+
+def analyse_finished_run(spec: RunSpec, case: Path, cache: Path,
+                         options: ClusterOptions = ClusterOptions()) -> dict[str, Any] | None:
+    """The statistics of a finished run with its record and costs, cached in ``cache``
+    (redone when the run got more segments or the analysis changed); None when unfinished."""
+    record = read_record(case)
+    if record is None or record.get("status") != "finished":
+        return None
+    if record.get("spec", {}).get("params", {}).get("end_time", 0.0) < spec.params.end_time:
+        return None  # finished at an earlier end time: to be extended
+    if cache.is_file():
+        cached = json.loads(cache.read_text())
+        if (cached.get("record", {}).get("segments") == record.get("segments")
+                and cached.get("analysis_version") == ANALYSIS_VERSION):
+            return cached
+    stats = run_statistics(case, spec.params, options=options)
+    steps = stats["steps"]
+    wall = float(record["wall_time"])
+    result = {
+        "name": spec.name,
+        "analysis_version": ANALYSIS_VERSION,
+        "record": record,
+        "wall_time": wall,
+        "parcel_steps_per_second": spec.params.parcels * steps / wall if wall > 0 else math.nan,
+        "wall_time_per_simulated_second": wall / spec.params.end_time,
+        **stats,
+    }
+    cache.parent.mkdir(parents=True, exist_ok=True)
+    tmp = cache.with_suffix(".tmp")
+    tmp.write_text(json.dumps(clean_json(result), indent=1, allow_nan=False) + "\n")
+    tmp.replace(cache)
+    return json.loads(cache.read_text())
+
+

@@ -1,0 +1,180 @@
+"""A matrix of riser runs: checked before anything runs, run serial or
+decomposed, resumed after an interruption, with progress and the time left.
+
+The runs' case folders go to a *runs folder* (large, never committed); what
+is committed goes to a *results folder*, which ``matrix.json`` ties to one
+study.  A results or runs folder that belongs to another study, or that
+holds a run of the same name with other parameters, stops the invocation
+before anything runs; finished runs are never rerun or deleted.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import threading
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .runs import Progress, RunError, RunSpec, execute_run, read_record, run_state, same_run
+
+__all__ = ["MATRIX_RECORD", "SweepError", "check_matrix", "estimated_cost", "run_matrix"]
+
+MATRIX_RECORD = "matrix.json"
+
+
+class SweepError(Exception):
+    """A matrix that cannot be run as asked; the message is one line that says why."""
+
+
+def check_matrix(study: str, specs: Sequence[RunSpec], results: Path, runs: Path) -> None:
+    """Refuse, before anything runs, what would mix this matrix with another."""
+    names = [s.name for s in specs]
+    if not specs:
+        raise SweepError(f"{study}: the matrix has no runs")
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        raise SweepError(f"{study}: run names given twice: {', '.join(duplicates)}")
+    record = results / MATRIX_RECORD
+    if record.is_file():
+        try:
+            known = json.loads(record.read_text())
+        except json.JSONDecodeError as error:
+            raise SweepError(f"{record}: not a matrix record ({error})") from error
+        if known.get("study") != study:
+            raise SweepError(f"{results}: belongs to the study {known.get('study')!r}, not {study!r}")
+        for spec in specs:
+            old = known.get("runs", {}).get(spec.name)
+            if old is not None and same_run(old) != spec.identity():
+                raise SweepError(f"{results}: run {spec.name} was recorded with other parameters "
+                                 "(a different matrix); choose another results folder")
+    for spec in specs:
+        try:
+            run_state(runs / spec.name, spec, announce=lambda _: None) if (runs / spec.name).exists() else None
+        except RunError as error:
+            raise SweepError(str(error)) from error
+
+
+def _claim(study: str, specs: Sequence[RunSpec], results: Path) -> None:
+    record = results / MATRIX_RECORD
+    known: dict[str, Any] = json.loads(record.read_text()) if record.is_file() else {"study": study, "runs": {}}
+    known["runs"].update({s.name: s.fingerprint() for s in specs})
+    results.mkdir(parents=True, exist_ok=True)
+    tmp = record.with_suffix(".tmp")
+    tmp.write_text(json.dumps(known, indent=1) + "\n")
+    tmp.replace(record)
+
+
+def estimated_cost(spec: RunSpec) -> float:
+    """Relative cost of a run, for the time left: parcel-and-cell steps over the run.
+
+    Steps per simulated second scale as v_t/d (the collision-bound step,
+    shared/notes/physics-checks.md) times the solid fraction over the
+    collision-probability limit; the gas costs about as much as 30 parcels
+    per cell.
+    """
+    p = spec.params
+    steps_per_second = p.terminal_velocity / p.diameter * max(p.solid_fraction / 0.004, 0.5) \
+        / p.max_collision_probability
+    return (p.parcels + 30 * p.ny * p.nz) * p.end_time * steps_per_second
+
+
+@dataclass
+class _Clock:
+    """Wall time per unit of estimated cost, from what has run (finished runs, then the running ones)."""
+
+    total: float
+    done: float = 0.0
+    spent: float = 0.0
+
+    def left(self, running: float = 0.0, running_wall: float = 0.0) -> float:
+        cost = self.done + running
+        wall = self.spent + running_wall
+        return (self.total - cost) * wall / cost if cost > 0 and wall > 0 else math.nan
+
+
+def _minutes(seconds: float) -> str:
+    if not math.isfinite(seconds):
+        return "?"
+    return f"{seconds / 60:.1f} min" if seconds < 5400 else f"{seconds / 3600:.1f} h"
+
+
+def run_matrix(
+    study: str,
+    specs: Sequence[RunSpec],
+    results: Path,
+    runs: Path,
+    *,
+    ranks: int = 1,
+    jobs: int = 1,
+    on_finished: Callable[[RunSpec, dict[str, Any]], None] | None = None,
+    say: Callable[[str], None] = print,
+    progress_interval: float = 60.0,
+) -> dict[str, dict[str, Any]]:
+    """Run every spec to its end (finished ones skipped); returns the run records by name.
+
+    ``ranks`` per run (decomposed when more than one), ``jobs`` runs at once.
+    ``on_finished`` is called as each run finishes (to write its results).
+    """
+    if ranks < 1 or jobs < 1:
+        raise SweepError(f"{study}: ranks and jobs must be at least 1")
+    check_matrix(study, specs, results, runs)
+    _claim(study, specs, results)
+    runs.mkdir(parents=True, exist_ok=True)
+    records: dict[str, dict[str, Any]] = {}
+    todo: list[RunSpec] = []
+    for spec in specs:
+        case = runs / spec.name
+        if case.exists() and run_state(case, spec, announce=say).status == "finished":
+            records[spec.name] = read_record(case) or {}
+        else:
+            todo.append(spec)
+    clock = _Clock(total=sum(estimated_cost(s) for s in specs))
+    for spec in specs:
+        if spec.name in records:
+            clock.done += estimated_cost(spec)
+            clock.spent += records[spec.name].get("wall_time", 0.0)
+    say(f"{study}: {len(specs)} runs, {len(records)} finished, {len(todo)} to run "
+        f"({ranks} rank{'s' if ranks > 1 else ''} each, {jobs} at a time)")
+    lock = threading.Lock()
+    running: dict[str, Progress] = {}
+
+    def report(progress: Progress) -> None:
+        with lock:
+            running[progress.name] = progress
+            spec = next(s for s in specs if s.name == progress.name)
+            fraction = min(max(progress.fraction, 0.0), 1.0)
+            part = sum(estimated_cost(next(s for s in specs if s.name == p.name)) * min(max(p.fraction, 0), 1)
+                       for p in running.values())
+            walls = sum(p.wall for p in running.values()) / max(len(running), 1) * len(running) / jobs
+            left_run = progress.wall * (1 - fraction) / fraction if fraction > 0 else math.nan
+            left_all = clock.left(part, walls)
+            say(f"{study}: [{len(records)}/{len(specs)} done] {spec.name}: t = {progress.simulated:.4g} of "
+                f"{progress.end_time:g} s ({100 * fraction:.0f}%), {_minutes(progress.wall)} so far, "
+                f"about {_minutes(left_run)} left; the matrix about {_minutes(left_all)} left")
+
+    def one(spec: RunSpec) -> tuple[RunSpec, dict[str, Any]]:
+        record = execute_run(runs / spec.name, spec, ranks, on_progress=report,
+                             progress_interval=progress_interval, announce=say)
+        with lock:
+            running.pop(spec.name, None)
+            records[spec.name] = record
+            clock.done += estimated_cost(spec)
+            clock.spent += record.get("wall_time", 0.0)
+            say(f"{study}: [{len(records)}/{len(specs)} done] {spec.name} finished in "
+                f"{_minutes(record.get('wall_time', math.nan))}; the matrix about {_minutes(clock.left())} left")
+        if on_finished is not None:
+            on_finished(spec, record)
+        return spec, record
+
+    if jobs == 1:
+        for spec in todo:
+            one(spec)
+    else:
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            for future in [pool.submit(one, s) for s in todo]:
+                future.result()
+    return {s.name: records[s.name] for s in specs}
