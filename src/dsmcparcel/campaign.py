@@ -7,7 +7,7 @@ velocities 0.6, 2 and 5 m/s), each at several mean solid fractions, in a
 box scaled with sqrt(l_R) from half of Fig. 2's (0.1 x 0.125 m for 61.3 um;
 the presets' boxes halved each way) at 40 x 40 cells: the cell size of the
 presets and of Fig. 2, a quarter of their cells.  Every run lasts the same
-number of relaxation times tau_R = v_t/g, samples its cell fields every
+number of relaxation times tau_R = v_t/g (200: the 61.3 um riser needs about 70 to settle, studies/results/riser_resolution), samples its cell fields every
 tau_R/2 and writes a restart every 10 tau_R.
 
 The grid variants break the coupling between the cell size and sqrt(l_R)
@@ -91,7 +91,7 @@ def campaign_specs(
     fractions: dict[str, Sequence[float]] | None = None,
     grid_variants: dict[str, tuple[float, Sequence[int]]] | None = None,
     *,
-    relaxation_times: float = 100.0,
+    relaxation_times: float = 200.0,
     parcels_per_cell: float = PARCELS_PER_CELL,
     max_collision_probability: float = MAX_COLLISION_PROBABILITY,
     cells: int = REFERENCE_CELLS,

@@ -74,25 +74,38 @@ def power_law_of(points: Sequence[tuple[float, float, float]]) -> dict[str, Any]
     return summary
 
 
-def _analyse(specs: Sequence[RunSpec], runs_dir: Path, results: Path,
-             say: Callable[[str], None]) -> tuple[dict[str, Any], dict[str, Any]]:
+def _analyse(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: Path, results: Path,
+             say: Callable[[str], None]) -> tuple[dict[str, Any], dict[str, Any], dict[str, Any]]:
+    """Every finished run's statistics; for the grid variants and the reference-grid runs beside
+    them, the same with the thresholds in metres and on the coarsest variant's analysis grid."""
     per_run: dict[str, Any] = {}
     metric: dict[str, Any] = {}
-    cells_of = {s.name: s.params.ny for s in specs}
+    common: dict[str, Any] = {}
+    coarsest: dict[tuple[str, float], int] = {}
+    for run in runs.values():
+        if run.cells != REFERENCE_CELLS:
+            key = (run.size, run.solid_fraction)
+            coarsest[key] = min(coarsest.get(key, REFERENCE_CELLS), run.cells)
     for spec in specs:
+        run = runs[spec.name]
         try:
             r = analyse_finished_run(spec, runs_dir / spec.name, results / "runs" / f"{spec.name}.json")
             if r is None:
                 continue
             per_run[spec.name] = r
-            if cells_of[spec.name] != REFERENCE_CELLS:
+            if run.cells != REFERENCE_CELLS:
                 m = analyse_finished_run(spec, runs_dir / spec.name, results / "runs" / f"{spec.name}.metric.json",
-                                         options=metric_options(cells_of[spec.name]))
+                                         options=metric_options(run.cells))
                 if m is not None:
                     metric[spec.name] = m
+            target = coarsest.get((run.size, run.solid_fraction))
+            if target is not None:
+                k = run.cells // target
+                common[spec.name] = r if k == 1 else analyse_finished_run(
+                    spec, runs_dir / spec.name, results / "runs" / f"{spec.name}.common-grid.json", coarsen=k)
         except StatisticsError as error:
             say(f"cluster_campaign: {spec.name}: not analysed: {error}")
-    return per_run, metric
+    return per_run, metric, common
 
 
 def _fmt(v: Any, spec: str = ".3g") -> str:
@@ -225,7 +238,7 @@ def _terminal(run: CampaignRun) -> float:
 def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: Path, results: Path,
                   say: Callable[[str], None] = print) -> dict[str, Any]:
     """Analyse the finished runs and write record.json, README.md and the figures into ``results``."""
-    per_run, metric = _analyse(specs, runs_dir, results, say)
+    per_run, metric, common = _analyse(specs, runs, runs_dir, results, say)
     results.mkdir(parents=True, exist_ok=True)
 
     def points(names: Sequence[str], source: dict[str, Any]) -> list[tuple[float, float, float]]:
@@ -255,6 +268,8 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         fits[f"{cells} x {cells} cells (thresholds in cells)"] = power_law_of(points(names, per_run))
         src = per_run if cells == REFERENCE_CELLS else metric
         fits[f"{cells} x {cells} cells (thresholds in metres)"] = power_law_of(points(names, src))
+        fits[f"{cells} x {cells} cells (analysed on the coarsest variant's grid)"] = power_law_of(
+            points(names, common))
 
     figures = [
         _fig5(runs, per_run, results / "fig5_size_vs_solid_fraction.png").name,
@@ -274,18 +289,21 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
                      "relaxation_distance": _l_r(SIZES[runs[n].size][0]),
                      **{k: v for k, v in r.items() if k != "series"},
                      "metric_thresholds": ({k: metric[n][k] for k in ("statistics", "d_cl_distribution")}
-                                           if n in metric else None)}
+                                           if n in metric else None),
+                     "common_grid": ({k: common[n][k] for k in ("analysis_grid", "statistics", "d_cl_distribution")}
+                                     if n in common else None)}
                  for n, r in per_run.items()},
         "figures": figures,
     }
     (results / "record.json").write_text(json.dumps(clean_json(document), indent=1, allow_nan=False) + "\n")
-    (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, fits, figures, total_wall))
+    (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, common, fits, figures, total_wall))
     say(f"cluster_campaign: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
     return document
 
 
 def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: dict[str, Any],
-              metric: dict[str, Any], fits: dict[str, Any], figures: list[str], total_wall: float) -> str:
+              metric: dict[str, Any], common: dict[str, Any], fits: dict[str, Any], figures: list[str],
+              total_wall: float) -> str:
     lines = ["# Seed 000's campaign: cluster size against solid fraction and relaxation distance", "",
              "Made by `studies/cluster_campaign.py` (`dsmcparcel.campaign`, `dsmcparcel.campaign_results`); every "
              "number is in `record.json`, each run's in `runs/<name>.json` with its parameters, seed, commit and "
@@ -323,6 +341,17 @@ def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: d
             f"{_fmt(dist['median_cells'])}, {_fmt(dist['p10_cells'])}-{_fmt(dist['p90_cells'])} | "
             f"{_fmt(m.get('median')) if m else '(reference grid)'} | {_fmt(r['max_cell_solid_fraction'])} | "
             f"{r['clipped_steps']} | {r['wall_time'] / 3600:.2f} |")
+    lines += ["", "## Grid variants: d_cl as found, with thresholds in metres, and on one analysis grid", "",
+              "| run | cells | d_cl median (m) | in cells | thresholds in metres (m) | on the coarsest variant's "
+              "grid (m) | geometric mean on it (m) |", "|---|---|---|---|---|---|---|"]
+    for name in sorted(common, key=lambda n: (runs[n].size, runs[n].cells)):
+        r = per_run[name]
+        dist, cdist = r["d_cl_distribution"], common[name]["d_cl_distribution"]
+        m = metric.get(name, {}).get("d_cl_distribution", dist)
+        d, sigma = _point(common[name])
+        lines.append(f"| {name} | {runs[name].cells} | {_fmt(dist['median'])} | {_fmt(dist['median_cells'])} | "
+                     f"{_fmt(m['median'])} | {_fmt(cdist['median'])} | {_fmt(d)} (×/÷ "
+                     f"{_fmt(math.exp(1.96 * sigma) if math.isfinite(sigma) else math.nan)}) |")
     lines += ["", "## V against inverse-V clusters (Fig. 3)", "",
               "| run | V: velocity (m/s) | V: minus box mean | V clusters | inverse V: velocity (m/s) | "
               "inverse V: minus box mean | inverse-V clusters |", "|---|---|---|---|---|---|---|"]

@@ -29,7 +29,7 @@ def parser() -> argparse.ArgumentParser:
                    help="mean solid fractions for every size (default "
                         f"{','.join(f'{a:g}' for a in DEFAULT_FRACTIONS)}, and 0.02 for d61um)")
     p.add_argument("--no-grid-variants", action="store_true", help="leave out the 20x20 and 80x80 variants")
-    p.add_argument("--relaxation-times", type=float, default=100.0, help="run length in tau_R (default 100)")
+    p.add_argument("--relaxation-times", type=float, default=200.0, help="run length in tau_R (default 200)")
     p.add_argument("--parcels-per-cell", type=float, default=PARCELS_PER_CELL,
                    help=f"parcels per cell (default {PARCELS_PER_CELL})")
     p.add_argument("--max-collision-probability", type=float, default=MAX_COLLISION_PROBABILITY,

@@ -38,8 +38,8 @@ AXES: dict[str, float] = {
 DEFAULT_VALUES: dict[str, tuple[float, ...]] = {
     "parcels_per_cell": (6, 12, 25, 50, 100, 200, 400),
     "cells": (20, 40, 80, 160),
-    "max_collision_probability": (0.05, 0.1, 0.2, 0.4),
-    "seed": (1, 2, 3, 4, 5),
+    "max_collision_probability": (0.1, 0.2, 0.4, 0.8),
+    "seed": (1, 2, 3, 4),
     "box": (1, 2),
 }
 
@@ -97,7 +97,7 @@ def _check_values(axis: str, values: Sequence[float]) -> None:
 def study_specs(
     axes: dict[str, Sequence[float]] | None = None,
     *,
-    end_time: float = 2.0,
+    end_time: float = 4.0,
     write_interval: float = 0.25,
     snapshot_interval: float = 0.01,
     reference: Setting = Setting(),

@@ -37,7 +37,11 @@ STATISTICS: dict[str, tuple[str, str]] = {
     "clustering_degree": ("clustering degree", "-"),
     "clusters_per_area": ("clusters per area", "1/m2"),
     "d_cl": ("V-cluster width d_cl", "m"),
+    "d_cl_common_grid": ("d_cl on 5 mm analysis cells", "m"),
 }
+
+#: The analysis cell of d_cl_common_grid: the coarsest run's (20 x 20 cells in the 0.1 m box)
+COMMON_ANALYSIS_CELL = 0.005
 
 #: The direction in which each axis is finer
 FINER: dict[str, Callable[[float], float]] = {
@@ -189,11 +193,18 @@ def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: P
     for spec in specs:
         try:
             analysed = analyse_finished_run(spec, runs / spec.name, results / "runs" / f"{spec.name}.json")
+            if analysed is None:
+                continue
+            # the same clusters found on one analysis grid for every run: a change of d_cl with the
+            # cells is then the model's, not the detection's
+            k = max(1, round(COMMON_ANALYSIS_CELL / (spec.params.width / spec.params.ny)))
+            common = analysed if k == 1 else analyse_finished_run(
+                spec, runs / spec.name, results / "runs" / f"{spec.name}.common-grid.json", coarsen=k)
         except StatisticsError as error:
             say(f"riser_resolution: {spec.name}: not analysed: {error}")
             continue
-        if analysed is not None:
-            per_run[spec.name] = analysed
+        analysed["statistics"]["d_cl_common_grid"] = common["statistics"]["d_cl"]
+        per_run[spec.name] = analysed
     axis_values: dict[str, dict[str, float]] = {}
     for spec in specs:
         p = spec.params

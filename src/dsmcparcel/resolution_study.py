@@ -30,7 +30,7 @@ def parser() -> argparse.ArgumentParser:
     defaults = "; ".join(f"{a}=" + ",".join(f"{v:g}" for v in vs) for a, vs in DEFAULT_VALUES.items())
     p.add_argument("--axis", type=_axis, action="append", default=None,
                    help=f"AXIS=v1,v2,...: sweep only these axes, with these values (default: {defaults})")
-    p.add_argument("--end-time", type=float, default=2.0, help="simulated time of every run [s] (default 2)")
+    p.add_argument("--end-time", type=float, default=4.0, help="simulated time of every run [s] (default 4, about 210 tau_R)")
     p.add_argument("--write-interval", type=float, default=0.25, help="restart writes [s] (default 0.25)")
     p.add_argument("--snapshot-interval", type=float, default=0.01,
                    help="cluster-analysis samples [s] (default 0.01, about tau_R/2)")

@@ -61,6 +61,7 @@ __all__ = [
 RUN_RECORD = "run.json"
 SNAPSHOT_DIR = Path("postProcessing") / "snapshots"
 SNAPSHOT_FIELDS = ("alphap", "Up", "U", "alphac")
+REQUIRED_FIELDS = ("U", "p", "phi", "alphap", "alphac", "Up")
 _DIVIDER = b"// ************************************************************************* //"
 
 
@@ -212,7 +213,11 @@ def latest_complete_time(folder: Path, announce: Callable[[str], None] = print) 
     times = _times(folder)
     if len(times) < 2:
         return None
-    reference: set[str] | None = None
+    # Until a complete write is seen, a write must hold at least what the
+    # solver always writes: the initial cloud's files and the gas fields
+    initial = folder / times[0]
+    reference: set[str] | None = {str(p.relative_to(initial)) for p in (initial / "lagrangian").rglob("*")
+                                  if p.is_file()} | set(REQUIRED_FIELDS) | {"uniform/time"}
     complete: list[str] = []
     for name in times[1:]:
         reason = incomplete_reason(folder / name, reference)
@@ -220,7 +225,7 @@ def latest_complete_time(folder: Path, announce: Callable[[str], None] = print) 
             complete.append(name)
             reference = {str(p.relative_to(folder / name)) for p in (folder / name).rglob("*") if p.is_file()}
             continue
-        if name != times[-1] and reference is not None and complete:
+        if name != times[-1] and complete:
             # an earlier hole is left alone: only the latest writes can be cut short by a kill
             continue
         target = folder / f"{name}.incomplete"
@@ -240,8 +245,13 @@ def _processors(case: Path) -> list[Path]:
     return sorted((p for p in case.glob("processor*") if p.is_dir()), key=lambda p: int(p.name[9:] or 0))
 
 
-def run_state(case: Path, spec: RunSpec, announce: Callable[[str], None] = print) -> RunState:
-    """Where the run in ``case`` stands; a RunError when the folder holds another run."""
+def run_state(case: Path, spec: RunSpec, announce: Callable[[str], None] = print, *,
+              find_restart: bool = True) -> RunState:
+    """Where the run in ``case`` stands; a RunError when the folder holds another run.
+
+    With ``find_restart`` false a partial run's restart time is not looked
+    for (nothing is read beyond run.json and nothing set aside).
+    """
     record = read_record(case)
     if record is None:
         if case.exists() and any(case.iterdir()):
@@ -253,6 +263,8 @@ def run_state(case: Path, spec: RunSpec, announce: Callable[[str], None] = print
     if record.get("status") == "finished" and reached >= spec.params.end_time:
         return RunState("finished", ranks=record.get("ranks"))
     ranks = int(record.get("ranks", 1))
+    if not find_restart:
+        return RunState("partial", ranks=ranks)
     if ranks > 1:
         latest = [latest_complete_time(p, announce) for p in _processors(case)]
         restart = None if not latest or None in latest else min(latest, key=float)  # type: ignore[arg-type]
@@ -381,7 +393,9 @@ def execute_run(
     record = read_record(case) or {}
     record["spec"] = spec.fingerprint()  # an extended run records its new end time
     with FoamFile(case / "system" / "controlDict") as control:
-        control["startFrom"] = "latestTime" if state.restart_time else "startTime"
+        # the restart time by name: in parallel latestTime would be processor0's
+        control["startFrom"] = "startTime"
+        control["startTime"] = float(state.restart_time) if state.restart_time else 0.0
         control["endTime"] = spec.params.end_time if stop_at is None else stop_at
     start_time = float(state.restart_time) if state.restart_time else 0.0
     segments = record.setdefault("segments", [])
@@ -420,8 +434,9 @@ def execute_run(
     reached = _last_riser_time(case)
     segment.update(end_time=reached, wall_time=time.perf_counter() - started, exit_code=code,
                    status="ended", finished_at=time.strftime("%Y-%m-%dT%H:%M:%S%z"))
+    # OpenFOAM ends its time loop within half a step of endTime, and exits 0 only then
     target = spec.params.end_time if stop_at is None else stop_at
-    done = code == 0 and math.isfinite(reached) and reached >= target * (1 - 1e-9) - 1e-12
+    done = code == 0 and math.isfinite(reached) and reached >= target - spec.params.max_delta_t
     record["status"] = "finished" if done and stop_at is None else "partial"
     record["wall_time"] = sum(s["wall_time"] or 0.0 for s in segments)
     _write_record(case, record)

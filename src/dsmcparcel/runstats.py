@@ -123,9 +123,34 @@ def _stat(times: np.ndarray, values: np.ndarray, n_batches: int) -> dict[str, fl
     return batch_mean(times, values, n_batches).as_dict()
 
 
+def coarsened(snap: FieldSnapshot, k: int) -> FieldSnapshot:
+    """The snapshot on a grid ``k`` times coarser each way: solid fractions averaged over each
+    block of k x k cells, particle velocities weighted by them, gas velocities by the void fraction."""
+    if k == 1:
+        return snap
+    nz, ny = snap.alphap.shape
+    if nz % k or ny % k:
+        raise StatisticsError(f"a {ny} x {nz} grid does not coarsen by {k}")
+
+    def blocks(a: np.ndarray) -> np.ndarray:
+        return a.reshape(nz // k, k, ny // k, k, *a.shape[2:]).sum(axis=(1, 3))
+
+    alphap, alphac = blocks(snap.alphap) / k**2, blocks(snap.alphac) / k**2
+    up = np.nan_to_num(snap.Up)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        Up = blocks(up * snap.alphap[..., None]) / blocks(snap.alphap)[..., None]
+        U = blocks(snap.U * snap.alphac[..., None]) / blocks(snap.alphac)[..., None]
+    return FieldSnapshot(snap.time, alphap, alphac, Up, U)
+
+
 def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: float | None = None,
-                   options: ClusterOptions = ClusterOptions()) -> dict[str, Any]:
-    """Steady-window statistics of the run in ``case`` (riser parameters ``params``)."""
+                   options: ClusterOptions = ClusterOptions(), coarsen: int = 1) -> dict[str, Any]:
+    """Steady-window statistics of the run in ``case`` (riser parameters ``params``).
+
+    With ``coarsen`` k > 1 the clusters are found on a grid k times coarser
+    each way (block averages), so runs on different grids can be analysed
+    on one grid.
+    """
     riser = read_riser_series(case)
     t = riser["time"]
     v_t = terminal_velocity(params.diameter, params.particle_density, params.gas_density, params.gas_viscosity)
@@ -152,12 +177,14 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
     limits, counts = np.unique(riser["deltaTLimit"][window], return_counts=True)
 
     snaps = read_snapshots(case, params.ny, params.nz, params.width, params.height, t_min=t_start)
-    dy, dz = params.width / params.ny, params.height / params.nz
+    max_alphap = max((float(s.alphap.max()) for s in snaps), default=math.nan)
+    snaps = [coarsened(s, coarsen) for s in snaps]
+    dy, dz = coarsen * params.width / params.ny, coarsen * params.height / params.nz
+    ppc *= coarsen**2
     area = params.width * params.height
     ts, degree, per_area, variance = [], [], [], []
     width_rows: list[tuple[float, float]] = []  # (time, d_cl) of every V cluster
     velocity_rows: dict[str, list[tuple[float, float, float]]] = {"V": [], "inverse-V": []}
-    max_alphap = 0.0
     for snap in snaps:
         found = analyse_snapshot(snap.alphap, dy, dz, snap.Up[..., 2], time=snap.time, parcels_per_cell=ppc,
                                  options=options)
@@ -165,7 +192,6 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
         degree.append(found.clustering_degree)
         per_area.append(found.n_clusters / area)
         variance.append(found.normalised_variance)
-        max_alphap = max(max_alphap, float(snap.alphap.max()))
         width_rows += [(snap.time, c.width) for c in found.of_shape("V")]
         for shape in velocity_rows:
             velocity_rows[shape] += [(snap.time, c.mean_particle_velocity_z,
@@ -187,6 +213,7 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
     d = widths[:, 1] if len(widths) else np.empty(0)
     steps = int(len(t))
     return {
+        "analysis_grid": {"ny": params.ny // coarsen, "nz": params.nz // coarsen, "coarsen": coarsen},
         "window": {"start": float(t_start), "end": float(t[-1]), "tau_R": tau_r,
                    "length_tau_R": float((t[-1] - t_start) / tau_r), "steps": int(window.sum()),
                    "snapshots": len(snaps), "steady": steady},
@@ -233,7 +260,7 @@ def _compact_series(riser: dict[str, np.ndarray], ts: np.ndarray, degree: np.nda
 
 
 #: Raised when what a run's analysis holds changes, so cached analyses are redone
-ANALYSIS_VERSION = 2
+ANALYSIS_VERSION = 3
 
 
 def clean_json(value: Any) -> Any:
@@ -250,7 +277,7 @@ def clean_json(value: Any) -> Any:
 
 
 def analyse_finished_run(spec: RunSpec, case: Path, cache: Path,
-                         options: ClusterOptions = ClusterOptions()) -> dict[str, Any] | None:
+                         options: ClusterOptions = ClusterOptions(), coarsen: int = 1) -> dict[str, Any] | None:
     """The statistics of a finished run with its record and costs, cached in ``cache``
     (redone when the run got more segments or the analysis changed); None when unfinished."""
     record = read_record(case)
@@ -263,7 +290,7 @@ def analyse_finished_run(spec: RunSpec, case: Path, cache: Path,
         if (cached.get("record", {}).get("segments") == record.get("segments")
                 and cached.get("analysis_version") == ANALYSIS_VERSION):
             return cached
-    stats = run_statistics(case, spec.params, options=options)
+    stats = run_statistics(case, spec.params, options=options, coarsen=coarsen)
     steps = stats["steps"]
     wall = float(record["wall_time"])
     result = {

@@ -53,7 +53,8 @@ def check_matrix(study: str, specs: Sequence[RunSpec], results: Path, runs: Path
                                  "(a different matrix); choose another results folder")
     for spec in specs:
         try:
-            run_state(runs / spec.name, spec, announce=lambda _: None) if (runs / spec.name).exists() else None
+            if (runs / spec.name).exists():
+                run_state(runs / spec.name, spec, find_restart=False)
         except RunError as error:
             raise SweepError(str(error)) from error
 
@@ -128,10 +129,13 @@ def run_matrix(
     todo: list[RunSpec] = []
     for spec in specs:
         case = runs / spec.name
-        if case.exists() and run_state(case, spec, announce=say).status == "finished":
+        if case.exists() and run_state(case, spec, find_restart=False).status == "finished":
             records[spec.name] = read_record(case) or {}
         else:
             todo.append(spec)
+    # one at a time: cheapest first, so results come early; several at once: dearest first,
+    # so the long runs do not end alone (longest-processing-time-first scheduling)
+    todo.sort(key=estimated_cost, reverse=jobs > 1)
     clock = _Clock(total=sum(estimated_cost(s) for s in specs))
     for spec in specs:
         if spec.name in records:

@@ -1,0 +1,201 @@
+"""The riser resolution study end to end (dsmcparcel.resolution_study.main) on a tiny sweep:
+two parcels-per-cell values and two seeds around the reference, 0.2 s each (about 10 tau_R).
+
+Checked against what the study promises: every run's statistics with their
+intervals and wall time in record.json, README.md and the error plots; a
+second invocation reruns nothing; a run left partial is completed without
+touching the finished one, and then equals the same run made in one go (to
+the restart's round-off, 1e-8 as in test_riser.py); bad input stops with exit
+code 2 and one line before any run folder exists.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import math
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from conftest import mixture_weight, report
+from dsmcparcel.batchmeans import batch_mean
+from dsmcparcel.resolution import study_specs
+from dsmcparcel.resolution_results import STATISTICS
+from dsmcparcel.resolution_study import main
+from dsmcparcel.runs import execute_run, read_record
+from dsmcparcel.runstats import read_riser_series
+
+END_TIME, WRITE_INTERVAL, SNAPSHOT_INTERVAL = 0.2, 0.1, 0.01
+TIMES = ["--end-time", str(END_TIME), "--write-interval", str(WRITE_INTERVAL),
+         "--snapshot-interval", str(SNAPSHOT_INTERVAL), "--progress-interval", "600"]
+AXES = ["--axis", "parcels_per_cell=1,2", "--axis", "seed=1,2"]
+PNG = b"\x89PNG\r\n\x1a\n"
+# Riser statistics every run has (the cluster ones can be undefined in so short a run)
+RISER_STATISTICS = ("slip_velocity", "normalised_variance", "relative_variance", "driving_gradient")
+
+
+def call(argv: list[str]) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(argv)
+    return code, out.getvalue(), err.getvalue()
+
+
+def files_state(folder: Path) -> dict[str, tuple[int, int]]:
+    return {str(p.relative_to(folder)): (p.stat().st_size, p.stat().st_mtime_ns)
+            for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+@pytest.fixture(scope="module")
+def sweep(tmp_path_factory):
+    base = tmp_path_factory.mktemp("resolution")
+    runs, results = base / "runs", base / "results"
+    start = time.perf_counter()
+    code, out, err = call([*AXES, *TIMES, "--runs", str(runs), "--results", str(results)])
+    assert code == 0, err
+    specs, along = study_specs({"parcels_per_cell": [1, 2], "seed": [1, 2]}, end_time=END_TIME,
+                               write_interval=WRITE_INTERVAL, snapshot_interval=SNAPSHOT_INTERVAL)
+    return runs, results, specs, along, out, time.perf_counter() - start
+
+
+def test_sweep_records_every_run_with_its_statistics(sweep):
+    runs, results, specs, along, out, wall = sweep
+    names = sorted(s.name for s in specs)
+    # the seed axis varies the seed around the reference (25 parcels per cell)
+    assert names == sorted(["ppc1-cells40-P0.2-seed1-box1", "ppc2-cells40-P0.2-seed1-box1",
+                            "ppc25-cells40-P0.2-seed1-box1", "ppc25-cells40-P0.2-seed2-box1"])
+    document = json.loads((results / "record.json").read_text())
+    assert document["study"] == "riser_resolution"
+    assert document["runs_finished"] == names and document["runs_missing"] == []
+    assert document["axes"] == along
+    assert set(document["errors"]) == {"parcels_per_cell", "seed"}
+    for spec in specs:
+        run = document["runs"][spec.name]
+        record = read_record(runs / spec.name)
+        assert record["status"] == "finished"
+        assert run["wall_time"] == pytest.approx(record["wall_time"]) and run["wall_time"] > 0
+        for stat in STATISTICS:
+            assert {"value", "ci95"} <= set(run["statistics"][stat]), (spec.name, stat)
+        for stat in RISER_STATISTICS:
+            value, ci = run["statistics"][stat]["value"], run["statistics"][stat]["ci95"]
+            assert math.isfinite(value) and math.isfinite(ci) and ci > 0, (spec.name, stat)
+        # the run's own file traces it: spec, seed, commit, wall time
+        own = json.loads((results / "runs" / f"{spec.name}.json").read_text())
+        assert own["record"]["spec"] == spec.fingerprint()
+        assert own["record"]["spec"]["params"]["seed"] == spec.params.seed
+        assert all(s["commit"] not in ("", "unknown") for s in own["record"]["segments"])
+        assert own["wall_time"] == pytest.approx(record["wall_time"])
+        # the recorded values are the batch means of the run's own riser series over the recorded
+        # window (10 batches): the same numbers to round-off
+        series = read_riser_series(runs / spec.name)
+        window = series["time"] >= run["window"]["start"]
+        assert series["time"][-1] == pytest.approx(run["window"]["end"])
+        for stat, column in (("slip_velocity", "slip"), ("driving_gradient", "dpdz"),
+                             ("normalised_variance", "normalisedVariance")):
+            expected = batch_mean(series["time"][window], series[column][window], 10)
+            assert run["statistics"][stat]["value"] == pytest.approx(expected.mean, rel=1e-12), stat
+            assert run["statistics"][stat]["ci95"] == pytest.approx(expected.half_width, rel=1e-12), stat
+        # the driving gradient is of the mixture's weight (81.6 Pa/m): after 10 tau_R the particles
+        # still settle into clusters (measured 78-80 Pa/m, batch lag-1 correlation 0.5-0.9), so
+        # only within 10 %
+        weight = mixture_weight(spec.params)
+        assert abs(-run["statistics"]["driving_gradient"]["value"] / weight - 1) < 0.1, spec.name
+    readme = (results / "README.md").read_text()
+    assert all(name in readme for name in names)
+    for stat in STATISTICS:
+        assert f"error_{stat}.png" in document["plots"]
+    for plot in document["plots"]:
+        assert (results / plot).read_bytes()[:8] == PNG
+        assert plot in readme
+    assert "4 runs, 0 finished, 4 to run" in out
+    report("resolution sweep (4 runs, 0.2 s)", 0.0, wall,
+           run_walls=sum(document["runs"][n]["wall_time"] for n in names))
+
+
+def test_second_invocation_reruns_nothing(sweep):
+    runs, results, specs, _, _, _ = sweep
+    cases = {s.name: files_state(runs / s.name) for s in specs}
+    analyses = files_state(results / "runs")
+    code, out, err = call([*AXES, *TIMES, "--runs", str(runs), "--results", str(results)])
+    assert code == 0, err
+    assert "4 runs, 4 finished, 0 to run" in out
+    assert {s.name: files_state(runs / s.name) for s in specs} == cases
+    assert files_state(results / "runs") == analyses  # the cached analyses are reused
+    assert all(len(read_record(runs / s.name)["segments"]) == 1 for s in specs)
+
+
+def test_analyse_writes_results_without_running(sweep):
+    runs, results, specs, _, _, _ = sweep
+    cases = {s.name: files_state(runs / s.name) for s in specs}
+    (results / "record.json").unlink()
+    code, _, err = call([*AXES, *TIMES, "--runs", str(runs), "--results", str(results), "--analyse"])
+    assert code == 0, err
+    document = json.loads((results / "record.json").read_text())
+    assert len(document["runs_finished"]) == 4
+    assert {s.name: files_state(runs / s.name) for s in specs} == cases
+
+
+def test_partial_run_is_completed_without_rerunning_the_finished_one(sweep, tmp_path):
+    source, _, _, _, _, _ = sweep
+    specs, _ = study_specs({"parcels_per_cell": [1, 2]}, end_time=END_TIME, write_interval=WRITE_INTERVAL,
+                           snapshot_interval=SNAPSHOT_INTERVAL)
+    by_ppc = {round(s.params.parcels / (s.params.ny * s.params.nz)): s for s in specs}
+    runs, results = tmp_path / "runs", tmp_path / "results"
+    done, left = by_ppc[1], by_ppc[2]  # the cheaper run (fewer, longer steps) is the one left partial
+    shutil.copytree(source / done.name, runs / done.name)
+    finished_before = files_state(runs / done.name)
+    start = time.perf_counter()
+    partial = execute_run(runs / left.name, left, stop_at=0.1)
+    assert partial["status"] == "partial"
+
+    code, out, err = call(["--axis", "parcels_per_cell=1,2", *TIMES, "--runs", str(runs), "--results", str(results)])
+    assert code == 0, err
+    assert "2 runs, 1 finished, 1 to run" in out
+    assert files_state(runs / done.name) == finished_before
+    completed = read_record(runs / left.name)
+    assert completed["status"] == "finished" and len(completed["segments"]) == 2
+    assert completed["segments"][1]["start_time"] == pytest.approx(0.1)
+    document = json.loads((results / "record.json").read_text())
+    assert document["runs_finished"] == sorted(s.name for s in specs)
+    # the run completed from its partial state is the run made in one go by the sweep
+    a = read_riser_series(source / left.name)
+    b = read_riser_series(runs / left.name)
+    assert len(a["time"]) == len(b["time"]) and np.all(np.diff(b["time"]) > 0)
+    np.testing.assert_allclose(b["time"], a["time"], rtol=1e-12)
+    for name in ("dpdz", "slip", "normalisedVariance"):
+        np.testing.assert_allclose(b[name], a[name], rtol=1e-8, err_msg=name)
+    report("resolution run completed from partial vs in one go",
+           float(np.max(np.abs(b["dpdz"] / a["dpdz"] - 1))), time.perf_counter() - start)
+
+
+@pytest.mark.parametrize(
+    ("argv", "names"),
+    [
+        (["--axis", "foo=1,2"], ["foo"]),
+        (["--axis", "seed="], ["seed", "empty"]),
+        (["--axis", "parcels_per_cell=0.5"], ["parcels_per_cell", "0.5"]),
+        (["--axis", "cells=2.5"], ["cells", "2.5"]),
+        (["--axis", "max_collision_probability=0,0.2"], ["max_collision_probability", "0"]),
+        (["--axis", "seed=1", "--end-time", "-1"], ["end_time"]),
+        (["--axis", "seed=1", "--snapshot-interval", "0"], ["snapshot_interval"]),
+        (["--axis", "seed=1", "--end-time", "0.3", "--write-interval", "1"], ["write_interval"]),
+        (["--axis", "seed=1", "--np", "0"], ["ranks"]),
+    ],
+    ids=["unknown-axis", "empty-list", "ppc-below-one", "fractional-cells", "probability-0", "negative-end-time",
+         "zero-snapshot-interval", "write-after-end", "zero-ranks"],
+)
+def test_bad_input_exits_2_with_one_line_before_any_run(tmp_path, argv, names):
+    runs, results = tmp_path / "runs", tmp_path / "results"
+    code, out, err = call([*argv, "--runs", str(runs), "--results", str(results)])
+    assert code == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    for name in names:
+        assert name in lines[0]
+    assert "Traceback" not in err
+    assert not runs.exists() and not results.exists()
