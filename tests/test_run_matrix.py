@@ -209,6 +209,11 @@ def interrupted(tmp_path_factory):
     execute_run(base / "A", spec)
     kill_after_first_restart_write(base / "B", spec)
     after_kill = read_record(base / "B")
+    (index,) = (base / "B" / "postProcessing" / "snapshots").glob("*.series")
+    try:
+        after_kill["snapshot_index_entries"] = len(json.loads(index.read_text())["files"])
+    except json.JSONDecodeError:
+        after_kill["snapshot_index_entries"] = f"unreadable ({index.stat().st_size} bytes)"
     lines: list[str] = []
     execute_run(base / "B", spec, announce=lines.append)
     return base / "A", base / "B", spec, after_kill, lines, time.perf_counter() - start
@@ -370,12 +375,16 @@ def test_finished_run_is_extended_to_a_later_end_time(extended, finished):
 @pytest.mark.parametrize("which", ["killed", "extended"])
 def test_snapshots_of_every_segment_are_listed(which, request):
     """read_snapshots reads the .series index: after a restart it must still list the samples
-    written before the restart (their .vtm files are still there), like the run in one go."""
+    written before the restart (their .vtm files are still there), like the run in one go.
+    (The killed run fails when the kill lands while vtkWrite rewrites its index: about half the
+    kills; see test_snapshot_index_emptied_by_a_kill_loses_no_sample for the same, made certain.)"""
     if which == "killed":
-        reference, case, spec = request.getfixturevalue("interrupted")[:3]
+        reference, case, spec, after_kill = request.getfixturevalue("interrupted")[:4]
+        left = f"; the kill left an index of {after_kill['snapshot_index_entries']} entries"
     else:
         reference, spec = request.getfixturevalue("finished")[:2]
         case = request.getfixturevalue("extended")[0]
+        left = ""
     p = spec.params
     expected = [s.time for s in read_snapshots(reference, p.ny, p.nz, p.width, p.height)]
     got = [s.time for s in read_snapshots(case, p.ny, p.nz, p.width, p.height)]
@@ -383,7 +392,7 @@ def test_snapshots_of_every_segment_are_listed(which, request):
     assert on_disk >= len(expected)
     assert got == pytest.approx(expected, rel=1e-10), (
         f"{len(got)} snapshots listed of {len(expected)} ({on_disk} .vtm files on disk); "
-        f"first listed {got[:1]}, expected from {expected[:1]}")
+        f"first listed {got[:1]}, expected from {expected[:1]}{left}")
 
 
 def test_snapshot_index_emptied_by_a_kill_loses_no_sample(finished, tmp_path):

@@ -91,7 +91,8 @@ def mean_of_batches(means: Sequence[float] | np.ndarray, *, level: float = 0.95)
         return BatchMean(float(means_arr.mean()) if b else math.nan, math.nan, b, math.nan)
     spread = float(np.std(means_arr, ddof=1))
     half = float(stats.t.ppf(0.5 + level / 2, b - 1)) * spread / math.sqrt(b)
-    lag1 = float(np.corrcoef(means_arr[:-1], means_arr[1:])[0, 1]) if b > 2 and spread > 0 else math.nan
+    lag1 = (float(np.corrcoef(means_arr[:-1], means_arr[1:])[0, 1])
+            if b > 2 and np.ptp(means_arr[:-1]) > 0 and np.ptp(means_arr[1:]) > 0 else math.nan)
     return BatchMean(float(means_arr.mean()), half, b, lag1)
 
 

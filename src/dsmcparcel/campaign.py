@@ -55,6 +55,11 @@ class CampaignRun:
     size: str
     solid_fraction: float
     cells: int = REFERENCE_CELLS
+    reference: int = REFERENCE_CELLS  # the campaign's main grid
+
+    @property
+    def is_variant(self) -> bool:
+        return self.cells != self.reference
 
     @property
     def name(self) -> str:
@@ -80,7 +85,8 @@ def params_for(run: CampaignRun, relaxation_times: float, parcels_per_cell: floa
         width=round(REFERENCE_BOX[0] * scale, 4), height=round(REFERENCE_BOX[1] * scale, 4),
         ny=run.cells, nz=run.cells, parcels=int(round(parcels_per_cell * run.cells**2)),
         max_collision_probability=max_collision_probability,
-        end_time=round(relaxation_times * tau_r, 4), write_interval=round(10 * tau_r, 4),
+        end_time=round(relaxation_times * tau_r, 4),
+        write_interval=round(min(10, relaxation_times) * tau_r, 4),
         max_delta_t=min(2e-3, round(tau_r / 10, 6)),
     )
     return params, round(tau_r / 2, 5)
@@ -106,6 +112,10 @@ def campaign_specs(
         raise SweepError(f"{STUDY}: {parcels_per_cell:g} parcels per cell is below one")
     if not relaxation_times > 0:
         raise SweepError(f"{STUDY}: the run length must be positive, not {relaxation_times:g} tau_R")
+    if cells < 2:
+        raise SweepError(f"{STUDY}: {cells} cells is too few (at least 2 across and along the box)")
+    if not 0 < max_collision_probability <= 1:
+        raise SweepError(f"{STUDY}: maxCollisionProbability {max_collision_probability:g} is not in (0, 1]")
     if fractions is None:
         fractions = {s: DEFAULT_FRACTIONS + EXTRA_FRACTIONS.get(s, ()) for s in sizes}
     if grid_variants is None:
@@ -115,7 +125,7 @@ def campaign_specs(
         for alpha in fractions.get(size, ()):
             if not 0 < alpha < 0.64:
                 raise SweepError(f"{STUDY}: mean solid fraction {alpha:g} is impossible (it must be in (0, 0.64))")
-            run = CampaignRun(size, float(alpha), cells)
+            run = CampaignRun(size, float(alpha), cells, cells)
             runs[run.name] = run
     for size, (alpha, variant_cells) in grid_variants.items():
         if size not in SIZES:
@@ -125,11 +135,14 @@ def campaign_specs(
         for n in variant_cells:
             if n < 2:
                 raise SweepError(f"{STUDY}: {n} cells is too few")
-            run = CampaignRun(size, float(alpha), int(n))
+            run = CampaignRun(size, float(alpha), int(n), cells)
             runs[run.name] = run
     specs = []
-    for name, run in runs.items():
-        params, snapshot = params_for(run, relaxation_times, parcels_per_cell, max_collision_probability)
-        specs.append(RunSpec(name, params, snapshot))
+    try:
+        for name, run in runs.items():
+            params, snapshot = params_for(run, relaxation_times, parcels_per_cell, max_collision_probability)
+            specs.append(RunSpec(name, params, snapshot))
+    except ValueError as error:
+        raise SweepError(f"{STUDY}: {error}") from error
     specs.sort(key=estimated_cost)
     return specs, runs

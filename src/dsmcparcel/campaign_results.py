@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from .campaign import REFERENCE_CELLS, CampaignRun, _l_r, SIZES
+from .campaign import REFERENCE_CELLS, SIZES, CampaignRun, _l_r
 from .clusters import ClusterOptions
 from .figures import _figure, _save
 from .powerlaw import fit_power_law
@@ -83,9 +83,9 @@ def _analyse(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: P
     common: dict[str, Any] = {}
     coarsest: dict[tuple[str, float], int] = {}
     for run in runs.values():
-        if run.cells != REFERENCE_CELLS:
+        if run.is_variant:
             key = (run.size, run.solid_fraction)
-            coarsest[key] = min(coarsest.get(key, REFERENCE_CELLS), run.cells)
+            coarsest[key] = min(coarsest.get(key, run.reference), run.cells)
     for spec in specs:
         run = runs[spec.name]
         try:
@@ -93,9 +93,9 @@ def _analyse(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: P
             if r is None:
                 continue
             per_run[spec.name] = r
-            if run.cells != REFERENCE_CELLS:
+            if run.is_variant:
                 m = analyse_finished_run(spec, runs_dir / spec.name, results / "runs" / f"{spec.name}.metric.json",
-                                         options=metric_options(run.cells))
+                                         options=metric_options(run.cells, run.reference))
                 if m is not None:
                     metric[spec.name] = m
             target = coarsest.get((run.size, run.solid_fraction))
@@ -126,7 +126,7 @@ def _fig5(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
     ax = figure.add_subplot()
     for size in SIZES:
         rows = sorted((runs[n].solid_fraction, r) for n, r in per_run.items()
-                      if runs[n].size == size and runs[n].cells == REFERENCE_CELLS)
+                      if runs[n].size == size and not runs[n].is_variant)
         rows = [(a, r) for a, r in rows if r["d_cl_distribution"]["n_V"] > 0]
         if not rows:
             continue
@@ -139,13 +139,16 @@ def _fig5(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
         for x, (_, r) in zip(a, rows, strict=True):
             if not _valid(r):
                 ax.plot([x], [r["d_cl_distribution"]["median"] * 1e3], "x", color="k", ms=10)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    if ax.lines:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.legend(fontsize=8)
+    else:
+        ax.text(0.5, 0.5, "no run with V clusters yet", transform=ax.transAxes, ha="center")
     ax.set_xlabel(r"mean solid volume fraction $\bar\alpha_p$")
     ax.set_ylabel(r"V-cluster width $d_{cl}$ (mm)")
     ax.set_title("Fig. 5 (x: clipped at alphacMin, outside the model)", fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
     return _save(figure, path, 100)
 
 
@@ -155,7 +158,7 @@ def _fig6(runs: dict[str, CampaignRun], per_run: dict[str, Any], fit: dict[str, 
     xs = []
     for name, r in per_run.items():
         run = runs[name]
-        if run.cells != REFERENCE_CELLS:
+        if run.is_variant:
             continue
         d, sigma = _point(r)
         if not math.isfinite(d):
@@ -177,8 +180,11 @@ def _fig6(runs: dict[str, CampaignRun], per_run: dict[str, Any], fit: dict[str, 
             ax.plot(x, c * mid**k * (x / mid) ** SEED_EXPONENT, "k:", label="slope 0.5 (seed 000)")
     for size, colour in COLOURS.items():
         ax.plot([], [], "o", color=colour, label=size)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
+    if xs:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+    else:
+        ax.text(0.5, 0.5, "no run with V clusters yet", transform=ax.transAxes, ha="center")
     ax.set_xlabel(r"relaxation distance $l_R = v_t^2/g$ (m)")
     ax.set_ylabel(r"V-cluster width $d_{cl}$ (m): geometric mean, 95 %; band 10-90 %")
     ax.set_title("Fig. 6 (solid fractions spread left to right; open: clipped)", fontsize=9)
@@ -205,7 +211,8 @@ def _velocities(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Pat
     ax.set_xticks(range(len(names)), names, rotation=60, ha="right", fontsize=7)
     ax.set_ylabel("cluster vertical particle velocity\nminus the box mean (m/s), 95 %")
     ax.set_title("Fig. 3: V against inverse-V clusters", fontsize=9)
-    ax.legend(fontsize=8)
+    if ax.lines:
+        ax.legend(fontsize=8)
     return _save(figure, path, 100)
 
 
@@ -219,7 +226,7 @@ def _slip(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
         if x.get("value") is None or y.get("value") is None:
             continue
         ax.errorbar([x["value"]], [-y["value"] / v_t], xerr=[x.get("ci95") or 0], yerr=[(y.get("ci95") or 0) / v_t],
-                    fmt="o" if runs[name].cells == REFERENCE_CELLS else "s", color=COLOURS[runs[name].size], capsize=3)
+                    fmt="s" if runs[name].is_variant else "o", color=COLOURS[runs[name].size], capsize=3)
     for size, colour in COLOURS.items():
         ax.plot([], [], "o", color=colour, label=size)
     ax.axhline(1, color="k", lw=0.6, ls=":")
@@ -249,7 +256,8 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
                 out.append((_l_r(SIZES[runs[n].size][0]), d, s))
         return out
 
-    reference = [n for n in per_run if runs[n].cells == REFERENCE_CELLS]
+    reference = [n for n in per_run if not runs[n].is_variant]
+    main_cells = next(iter(runs.values())).reference if runs else REFERENCE_CELLS
     valid_reference = [n for n in reference if _valid(per_run[n])]
     fits: dict[str, Any] = {
         "reference grid, every valid run": power_law_of(points(valid_reference, per_run)),
@@ -259,14 +267,14 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
     for alpha in by_fraction:
         fits[f"reference grid, alpha {alpha:g}"] = power_law_of(
             points([n for n in reference if runs[n].solid_fraction == alpha], per_run))
-    variant_cells = sorted({runs[n].cells for n in per_run} - {REFERENCE_CELLS})
-    variant_sizes = sorted({runs[n].size for n in per_run if runs[n].cells != REFERENCE_CELLS})
-    for cells in [REFERENCE_CELLS, *variant_cells]:
+    variant_cells = sorted({runs[n].cells for n in per_run if runs[n].is_variant})
+    variant_sizes = sorted({runs[n].size for n in per_run if runs[n].is_variant})
+    for cells in [main_cells, *variant_cells]:
         names = [n for n in per_run if runs[n].cells == cells and runs[n].size in variant_sizes
-                 and any(runs[m].cells != REFERENCE_CELLS and runs[m].solid_fraction == runs[n].solid_fraction
+                 and any(runs[m].is_variant and runs[m].solid_fraction == runs[n].solid_fraction
                          for m in per_run)]
         fits[f"{cells} x {cells} cells (thresholds in cells)"] = power_law_of(points(names, per_run))
-        src = per_run if cells == REFERENCE_CELLS else metric
+        src = per_run if cells == main_cells else metric
         fits[f"{cells} x {cells} cells (thresholds in metres)"] = power_law_of(points(names, src))
         fits[f"{cells} x {cells} cells (analysed on the coarsest variant's grid)"] = power_law_of(
             points(names, common))

@@ -94,7 +94,7 @@ def axis_errors(along: dict[str, list[str]], per_run: dict[str, dict[str, Any]],
                 sd = float(values.std(ddof=1)) if len(values) > 1 else math.nan
                 out[axis][stat] = {"runs": names, "mean": mean, "sd": sd,
                                    "relative_sd": sd / abs(mean) if mean else math.nan,
-                                   "mean_ci95_of_one_run": float(np.nanmean(cis)) if len(cis) else math.nan}
+                                   "mean_ci95_of_one_run": float(np.nanmean(cis)) if np.isfinite(cis).any() else math.nan}
             continue
         ordered = sorted(names, key=lambda n: FINER[axis](axis_values[n][axis]))
         out[axis] = {}

@@ -10,10 +10,10 @@ another spec belongs to another run and is never touched.
 Besides the time directories that a restart needs, every run samples the
 cell fields the cluster analysis reads (alphap, Up, U, alphac) at a fixed
 interval with OpenFOAM's ``vtkWrite`` function object into
-``postProcessing/snapshots/`` (a ``.vtu`` per sample and a ``.series`` index
-that OpenFOAM keeps across restarts): a few hundred samples of a 6,400-cell
-field cost megabytes, where writing the cloud as often would cost
-gigabytes.
+``postProcessing/snapshots/`` (a ``.vtm``/``.vtu`` per sample, named by
+the time index and holding its time): a few hundred samples of a
+6,400-cell field cost megabytes, where writing the cloud as often would
+cost gigabytes.
 
 Resuming: the latest time directory is used only when it is complete
 (every file written to its end divider, the cloud's files all present and of

@@ -79,27 +79,44 @@ class FieldSnapshot:
     U: np.ndarray
 
 
+def _snapshot_index(path: Path) -> int:
+    try:
+        return int(path.stem.rsplit("_", 1)[1])
+    except (IndexError, ValueError) as error:
+        raise StatisticsError(f"{path}: not a snapshot name <case>_<time index>.vtm") from error
+
+
 def read_snapshots(case: Path, ny: int, nz: int, width: float, height: float,
                    t_min: float = -math.inf) -> list[FieldSnapshot]:
-    """The cell-field snapshots of a run from ``t_min`` on, on the (nz, ny) grid."""
+    """The cell-field snapshots of a run from ``t_min`` on, on the (nz, ny) grid.
+
+    The samples are the ``.vtm`` files on disk, each with the time it holds:
+    vtkWrite's ``.series`` index is rewritten at every sample, so a kill can
+    leave it empty, and a restart begins it anew from the restart time.  A
+    restart repeats the steps after its start with the same time indices, so
+    a sample written again replaces the old file of the same name.
+    """
     folder = case / SNAPSHOT_DIR
-    series_files = sorted(folder.glob("*.series"))
-    if not series_files:
-        raise StatisticsError(f"{folder}: no .series index of snapshots")
-    entries = json.loads(series_files[0].read_text())["files"]
+    files = sorted(folder.glob("*.vtm"), key=_snapshot_index)
+    if not files:
+        raise StatisticsError(f"{folder}: no snapshots (*.vtm)")
     out = []
     order: np.ndarray | None = None
-    for entry in entries:
-        t = float(entry["time"])
+    for path in files:
+        try:
+            blocks = pv.read(path)
+        except Exception as error:  # VTK's reader raises plain exceptions
+            raise StatisticsError(f"{path}: unreadable ({error})") from error
+        mesh = blocks
+        while isinstance(mesh, pv.MultiBlock):
+            if len(mesh) == 0:
+                raise StatisticsError(f"{path}: no mesh in it")
+            mesh = mesh[0]
+        if "TimeValue" not in mesh.field_data:
+            raise StatisticsError(f"{path}: no TimeValue")
+        t = float(np.asarray(mesh.field_data["TimeValue"]).ravel()[0])
         if t < t_min:
             continue
-        path = folder / entry["name"]
-        if not path.is_file():
-            raise StatisticsError(f"{path}: listed in {series_files[0].name} but missing")
-        blocks = pv.read(path)
-        mesh = blocks[0] if isinstance(blocks, pv.MultiBlock) else blocks
-        while isinstance(mesh, pv.MultiBlock):
-            mesh = mesh[0]
         if order is None:
             centres = mesh.cell_centers().points
             iy = np.clip((centres[:, 1] / (width / ny)).astype(int), 0, ny - 1)
@@ -116,6 +133,7 @@ def read_snapshots(case: Path, ny: int, nz: int, width: float, height: float,
             return values.reshape((nz, ny) + values.shape[1:])
 
         out.append(FieldSnapshot(t, grid("alphap"), grid("alphac"), grid("Up"), grid("U")))
+    out.sort(key=lambda s: s.time)
     return out
 
 
