@@ -8,7 +8,7 @@ from pathlib import Path
 
 from .campaign import DEFAULT_FRACTIONS, MAX_COLLISION_PROBABILITY, PARCELS_PER_CELL, SIZES, STUDY, campaign_specs
 from .openfoam import PROJECT_DIR
-from .sweep import SweepError, run_matrix
+from .sweep import SweepError, add_matrix_arguments, run_matrix
 
 RUNS = PROJECT_DIR / "run" / STUDY
 RESULTS = PROJECT_DIR / "studies" / "results" / STUDY
@@ -35,12 +35,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--max-collision-probability", type=float, default=MAX_COLLISION_PROBABILITY,
                    help=f"collision time-step limit (default {MAX_COLLISION_PROBABILITY})")
     p.add_argument("--cells", type=int, default=40, help="cells across and along the box (default 40)")
-    p.add_argument("--np", type=int, default=1, dest="ranks", help="ranks per run (decomposed when > 1)")
-    p.add_argument("--jobs", type=int, default=1, help="runs at once (default 1)")
-    p.add_argument("--runs", type=Path, default=RUNS, help=f"case folders (default {RUNS})")
-    p.add_argument("--results", type=Path, default=RESULTS, help=f"committed results (default {RESULTS})")
-    p.add_argument("--analyse", action="store_true", help="do not run: (re)write the results of the finished runs")
-    p.add_argument("--progress-interval", type=float, default=60.0, help="seconds between progress lines")
+    add_matrix_arguments(p, RUNS, RESULTS)
     return p
 
 

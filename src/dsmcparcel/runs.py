@@ -355,11 +355,18 @@ class Progress:
     name: str
     simulated: float
     end_time: float
-    wall: float
+    wall: float  # of this segment
+    start_time: float = 0.0  # of this segment
 
     @property
     def fraction(self) -> float:
         return self.simulated / self.end_time if self.end_time > 0 else math.nan
+
+    @property
+    def left(self) -> float:
+        """Wall time to the end at this segment's pace so far."""
+        done = self.simulated - self.start_time
+        return self.wall * (self.end_time - self.simulated) / done if done > 0 else math.nan
 
 
 def execute_run(
@@ -408,6 +415,7 @@ def execute_run(
     }
     segments.append(segment)
     record["ranks"] = ranks
+    record["status"] = "running"  # not finished until this segment says so, also when extending
     _write_record(case, record)  # a kill from here on leaves a segment that the next start closes
     started = time.perf_counter()
     process = _foam(case, ["dsmcParcelFoam"], log, ranks)
@@ -418,7 +426,7 @@ def execute_run(
             if on_progress is not None:
                 reached = _last_riser_time(case)
                 on_progress(Progress(spec.name, reached if math.isfinite(reached) else start_time,
-                                     spec.params.end_time, time.perf_counter() - started))
+                                     spec.params.end_time, time.perf_counter() - started, start_time))
 
     watcher = threading.Thread(target=watch, daemon=True)
     watcher.start()

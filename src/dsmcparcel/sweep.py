@@ -10,6 +10,7 @@ before anything runs; finished runs are never rerun or deleted.
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import threading
@@ -21,13 +22,24 @@ from typing import Any
 
 from .runs import Progress, RunError, RunSpec, execute_run, read_record, run_state, same_run
 
-__all__ = ["MATRIX_RECORD", "SweepError", "check_matrix", "estimated_cost", "run_matrix"]
+__all__ = ["MATRIX_RECORD", "SweepError", "add_matrix_arguments", "check_matrix", "estimated_cost", "run_matrix"]
 
 MATRIX_RECORD = "matrix.json"
 
 
 class SweepError(Exception):
     """A matrix that cannot be run as asked; the message is one line that says why."""
+
+
+def add_matrix_arguments(parser: argparse.ArgumentParser, runs: Path, results: Path) -> None:
+    """The options every matrix script takes: where runs and results go, ranks, jobs, analysis only."""
+    parser.add_argument("--np", type=int, default=1, dest="ranks", help="ranks per run (decomposed when > 1)")
+    parser.add_argument("--jobs", type=int, default=1, help="runs at once (default 1)")
+    parser.add_argument("--runs", type=Path, default=runs, help=f"case folders (default {runs})")
+    parser.add_argument("--results", type=Path, default=results, help=f"committed results (default {results})")
+    parser.add_argument("--analyse", action="store_true",
+                        help="do not run: (re)write the results of the finished runs")
+    parser.add_argument("--progress-interval", type=float, default=60.0, help="seconds between progress lines")
 
 
 def check_matrix(study: str, specs: Sequence[RunSpec], results: Path, runs: Path) -> None:
@@ -154,7 +166,7 @@ def run_matrix(
             part = sum(estimated_cost(next(s for s in specs if s.name == p.name)) * min(max(p.fraction, 0), 1)
                        for p in running.values())
             walls = sum(p.wall for p in running.values()) / max(len(running), 1) * len(running) / jobs
-            left_run = progress.wall * (1 - fraction) / fraction if fraction > 0 else math.nan
+            left_run = progress.left
             left_all = clock.left(part, walls)
             say(f"{study}: [{len(records)}/{len(specs)} done] {spec.name}: t = {progress.simulated:.4g} of "
                 f"{progress.end_time:g} s ({100 * fraction:.0f}%), {_minutes(progress.wall)} so far, "
