@@ -221,8 +221,8 @@ def interrupted(tmp_path_factory):
 
 def test_killed_run_resumes_and_records_both_segments(interrupted):
     a, b, spec, after_kill, lines, _ = interrupted
-    # the kill left the segment open
-    assert after_kill["status"] == "new"
+    # the kill left the segment open, and the run marked running (not finished)
+    assert after_kill["status"] == "running"
     (open_segment,) = after_kill["segments"]
     assert open_segment["status"] == "running" and open_segment["wall_time"] is None
     record = read_record(b)

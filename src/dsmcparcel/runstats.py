@@ -34,6 +34,10 @@ from .clusters import ClusterOptions, analyse_snapshot
 from .physics import terminal_velocity
 from .runs import SNAPSHOT_DIR, RunSpec, read_record
 
+#: The shortest transient [tau_R]: in the 61.3 um riser the solid-fraction variance grows
+#: for 60-75 tau_R from the uniform start in every run of the resolution study
+MIN_TRANSIENT_TAU_R = 75.0
+
 __all__ = ["RISER_COLUMNS", "FieldSnapshot", "StatisticsError", "analyse_finished_run", "clean_json",
            "read_riser_series", "read_snapshots", "run_statistics"]
 
@@ -173,9 +177,11 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
     t = riser["time"]
     v_t = terminal_velocity(params.diameter, params.particle_density, params.gas_density, params.gas_viscosity)
     tau_r = v_t / 9.81
+    mser = max(mser_start(t, riser["normalisedVariance"]), mser_start(t, riser["slip"]))
     if t_start is None:
-        # the transient ends where both the variance and the slip have settled
-        t_start = max(mser_start(t, riser["normalisedVariance"]), mser_start(t, riser["slip"]))
+        # the transient ends where both the variance and the slip have settled, and not before
+        # MIN_TRANSIENT_TAU_R: MSER alone takes slow excursions late in a run for the transient's end
+        t_start = max(mser, min(MIN_TRANSIENT_TAU_R * tau_r, 0.5 * t[-1]))
     window = t >= t_start
     tw = t[window]
     n_cells = params.ny * params.nz
@@ -232,7 +238,7 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
     steps = int(len(t))
     return {
         "analysis_grid": {"ny": params.ny // coarsen, "nz": params.nz // coarsen, "coarsen": coarsen},
-        "window": {"start": float(t_start), "end": float(t[-1]), "tau_R": tau_r,
+        "window": {"start": float(t_start), "mser_start": float(mser), "end": float(t[-1]), "tau_R": tau_r,
                    "length_tau_R": float((t[-1] - t_start) / tau_r), "steps": int(window.sum()),
                    "snapshots": len(snaps), "steady": steady},
         "statistics": stats,
@@ -278,7 +284,7 @@ def _compact_series(riser: dict[str, np.ndarray], ts: np.ndarray, degree: np.nda
 
 
 #: Raised when what a run's analysis holds changes, so cached analyses are redone
-ANALYSIS_VERSION = 3
+ANALYSIS_VERSION = 4
 
 
 def clean_json(value: Any) -> Any:

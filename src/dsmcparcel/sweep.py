@@ -40,6 +40,8 @@ def add_matrix_arguments(parser: argparse.ArgumentParser, runs: Path, results: P
     parser.add_argument("--analyse", action="store_true",
                         help="do not run: (re)write the results of the finished runs")
     parser.add_argument("--progress-interval", type=float, default=60.0, help="seconds between progress lines")
+    parser.add_argument("--cheapest-first", action="store_true",
+                        help="with --jobs > 1, still start the cheapest runs first (default: the dearest)")
 
 
 def check_matrix(study: str, specs: Sequence[RunSpec], results: Path, runs: Path) -> None:
@@ -123,6 +125,7 @@ def run_matrix(
     *,
     ranks: int = 1,
     jobs: int = 1,
+    cheapest_first: bool = False,
     on_finished: Callable[[RunSpec, dict[str, Any]], None] | None = None,
     say: Callable[[str], None] = print,
     progress_interval: float = 60.0,
@@ -147,7 +150,7 @@ def run_matrix(
             todo.append(spec)
     # one at a time: cheapest first, so results come early; several at once: dearest first,
     # so the long runs do not end alone (longest-processing-time-first scheduling)
-    todo.sort(key=estimated_cost, reverse=jobs > 1)
+    todo.sort(key=estimated_cost, reverse=jobs > 1 and not cheapest_first)
     clock = _Clock(total=sum(estimated_cost(s) for s in specs))
     for spec in specs:
         if spec.name in records:
