@@ -52,6 +52,7 @@ FINER: dict[str, Callable[[float], float]] = {
 }
 
 TOLERANCE = 0.05
+FLOOR = 1e-3  # errors below this are drawn at it
 
 
 
@@ -149,6 +150,30 @@ def cheapest_within(errors: dict[str, Any], wall: dict[str, float], stat: str,
     return answer
 
 
+def cheapest_indistinguishable(errors: dict[str, Any], wall: dict[str, float], stat: str) -> dict[str, Any]:
+    """Per axis, the coarsest run that, with every finer one, differs from the finest run by no
+    more than the statistical part of the difference: what the axis cannot tell apart at these windows."""
+    answer: dict[str, Any] = {}
+    for axis, by_stat in errors.items():
+        if axis == "seed" or stat not in by_stat:
+            continue
+        # from the finest run towards the coarsest, as long as each is within its noise of the finest
+        ok = []
+        for r in reversed(by_stat[stat]["runs"]):
+            if r["discretisation_part"] is not None or not math.isfinite(r["error"]):
+                break
+            ok.append(r)
+        if by_stat[stat]["source"] != "finest run":
+            ok = []  # an order shows: every run differs from the extrapolation
+        if not ok:
+            answer[axis] = None
+            continue
+        best = min(ok, key=lambda r: wall.get(r["run"], math.inf))
+        answer[axis] = {"run": best["run"], "value": best["value"], "error": best["error"],
+                        "statistical_part": best["statistical_part"], "wall_time": wall.get(best["run"], math.nan)}
+    return answer
+
+
 def _fmt(v: Any, spec: str = ".4g") -> str:
     return "–" if v is None or (isinstance(v, float) and not math.isfinite(v)) else format(v, spec)
 
@@ -165,19 +190,24 @@ def _plot(stat: str, errors: dict[str, Any], wall: dict[str, float], path: Path)
             if math.isfinite(entry["relative_sd"]):
                 ax.axhline(entry["relative_sd"], color="grey", ls=":", label=f"seed spread (1 sd, {len(entry['runs'])} runs)")
             continue
-        rows = [r for r in by_stat[stat]["runs"] if math.isfinite(r["error"]) and r["run"] in wall]
+        entry = by_stat[stat]
+        # the finest run is the reference of its axis (error 0): only the others are errors
+        rows = [r for r in entry["runs"] if math.isfinite(r["error"]) and r["run"] in wall
+                and not (entry["source"] == "finest run" and r is entry["runs"][-1])]
         if not rows:
             continue
         x = [wall[r["run"]] for r in rows]
-        y = [max(r["error"], 1e-4) for r in rows]
-        yerr = [r["statistical_part"] for r in rows]
-        ax.errorbar(x, y, yerr=[np.minimum(yerr, np.array(y) * 0.999), yerr], marker="o", capsize=3,
-                    label=f"{axis} (against {by_stat[stat]['source']})")
+        y = np.array([max(r["error"], FLOOR) for r in rows])
+        yerr = np.array([r["statistical_part"] for r in rows])
+        ax.errorbar(x, y, yerr=[np.minimum(yerr, y - FLOOR * 0.999), yerr], marker="o", capsize=3,
+                    label=f"{axis} (against {entry['source']})")
         for xi, yi, r in zip(x, y, rows, strict=True):
             ax.annotate(f"{r['value']:g}", (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=7)
     ax.axhline(TOLERANCE, color="k", lw=0.8, ls="--", label="5%")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    ax.set_ylim(bottom=FLOOR)
+    ax.set_title("error bars: the statistical part (95 %)", fontsize=9)
     ax.set_xlabel("wall time of the run (s)")
     ax.set_ylabel(f"relative error of the {label}")
     ax.legend(fontsize=7)
@@ -216,6 +246,7 @@ def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: P
     wall = {n: r["wall_time"] for n, r in per_run.items()}
     errors = axis_errors(along, per_run, axis_values)
     verdicts = {stat: cheapest_within(errors, wall, stat) for stat in STATISTICS}
+    alike = {stat: cheapest_indistinguishable(errors, wall, stat) for stat in STATISTICS}
     results.mkdir(parents=True, exist_ok=True)
     plots = [_plot(stat, errors, wall, results / f"error_{stat}.png").name for stat in STATISTICS]
     document = {
@@ -226,17 +257,18 @@ def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: P
         "axes": along,
         "errors": errors,
         "cheapest_within_5_percent": verdicts,
+        "cheapest_within_statistical_error": alike,
         "runs": {n: {k: v for k, v in r.items() if k not in ("series",)} for n, r in per_run.items()},
         "plots": plots,
     }
     (results / "record.json").write_text(json.dumps(clean_json(document), indent=1, allow_nan=False) + "\n")
-    (results / "README.md").write_text(_markdown(specs, per_run, errors, verdicts, plots))
+    (results / "README.md").write_text(_markdown(specs, per_run, errors, verdicts, alike, plots))
     say(f"riser_resolution: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
     return document
 
 
 def _markdown(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]], errors: dict[str, Any],
-              verdicts: dict[str, Any], plots: list[str]) -> str:
+              verdicts: dict[str, Any], alike: dict[str, Any], plots: list[str]) -> str:
     lines = ["# Riser resolution study: error against run time", "",
              "Made by `studies/riser_resolution.py` (see its docstring and `dsmcparcel.resolution`); "
              "every number below is in `record.json`, each run's in `runs/<name>.json` with its parameters, "
@@ -295,6 +327,20 @@ def _markdown(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]], erro
                 cells.append(f"{v['value']:g} ({v['wall_time']:.0f} s)")
             else:
                 cells.append(f"{v.get('verdict', '–')}: {v.get('why', '')}")
+        lines.append(f"| {STATISTICS[stat][0]} | " + " | ".join(cells) + " |")
+    axes = [a for a in errors if a != "seed"]
+    lines += ["", "## Cheapest setting indistinguishable from the finest at these windows", "",
+              "The coarsest run of each axis that, with every finer run, differs from the axis's finest run by "
+              "no more than the statistical part of the difference (95 %); none where the next coarser run "
+              "already differs, or where an order shows (then every run differs from the extrapolation).", "",
+              "| statistic | " + " | ".join(axes) + " |", "|---|" + "---|" * len(axes)]
+    for stat, by_axis in alike.items():
+        cells = []
+        for axis in axes:
+            v = by_axis.get(axis)
+            cells.append("none" if v is None else
+                         f"{v['value']:g} ({_fmt(v['error'], '.0%')} ± {_fmt(v['statistical_part'], '.0%')}, "
+                         f"{v['wall_time']:.0f} s)")
         lines.append(f"| {STATISTICS[stat][0]} | " + " | ".join(cells) + " |")
     lines += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots] + [""]
     return "\n".join(lines)
