@@ -107,7 +107,8 @@ def axis_errors(along: dict[str, list[str]], per_run: dict[str, dict[str, Any]],
             converged, source, order = finest_value, "finest run", math.nan
             if len(ordered) >= 3:
                 xs = [axis_values[n][axis] for n in ordered[-3:]]
-                ratios = [abs(FINER[axis](xs[1]) / FINER[axis](xs[0])), abs(FINER[axis](xs[2]) / FINER[axis](xs[1]))]
+                # refinement ratios, coarse over fine either way (the collision probability falls as it refines)
+                ratios = [max(abs(xs[1] / xs[0]), abs(xs[0] / xs[1])), max(abs(xs[2] / xs[1]), abs(xs[1] / xs[2]))]
                 rich = richardson([v for v, _ in vals[-3:]], [c for _, c in vals[-3:]], ratios)
                 if rich is not None:
                     converged, source, order = rich["value"], "Richardson extrapolation", rich["order"]
