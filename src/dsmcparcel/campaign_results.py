@@ -198,6 +198,7 @@ def _velocities(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Pat
     ax = figure.add_subplot()
     names = [n for n in sorted(per_run, key=lambda n: (list(SIZES).index(runs[n].size), runs[n].solid_fraction,
                                                         runs[n].cells))]
+    labelled: set[str] = set()
     for i, name in enumerate(names):
         s = per_run[name]["statistics"]
         for shape, key, dx, colour in (("V", "velocity_V_relative", -0.15, "tab:green"),
@@ -206,12 +207,13 @@ def _velocities(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Pat
             if v is None:
                 continue
             ax.errorbar([i + dx], [v], yerr=[ci or 0], fmt="o", color=colour, capsize=3,
-                        label=shape if i == 0 else None)
+                        label=None if shape in labelled else shape)
+            labelled.add(shape)
     ax.axhline(0, color="k", lw=0.6)
     ax.set_xticks(range(len(names)), names, rotation=60, ha="right", fontsize=7)
     ax.set_ylabel("cluster vertical particle velocity\nminus the box mean (m/s), 95 %")
     ax.set_title("Fig. 3: V against inverse-V clusters", fontsize=9)
-    if ax.lines:
+    if labelled:
         ax.legend(fontsize=8)
     return _save(figure, path, 100)
 
