@@ -31,7 +31,7 @@ from scipy import stats
 
 from conftest import report
 from dsmcparcel import campaign_results
-from dsmcparcel.campaign import SIZES, STUDY, _l_r, campaign_specs
+from dsmcparcel.campaign import SIZES, STUDY, campaign_specs, relaxation_distance_of
 from dsmcparcel.campaign_results import power_law_of, write_results
 from dsmcparcel.campaign_study import main
 from dsmcparcel.openfoam import PROJECT_DIR
@@ -133,7 +133,7 @@ def test_tiny_campaign_writes_every_stage(tiny_campaign):
     # two points: the exponent is the slope between the runs' geometric-mean widths
     d = {s.name: math.exp(document["runs"][s.name]["statistics"]["log_d_cl"]["value"]) for s in specs}
     slope = math.log(d["d200um-alpha0.004-cells12"] / d["d61um-alpha0.004-cells12"]) / math.log(
-        _l_r(SIZES["d200um"][0]) / _l_r(SIZES["d61um"][0]))
+        relaxation_distance_of("d200um") / relaxation_distance_of("d61um"))
     assert fit["exponent"] == pytest.approx(slope, rel=1e-9)
 
     assert document["figures"] == list(FIGURES)
@@ -271,7 +271,7 @@ def _synthetic_points(rng, exponent: float, noise: tuple[float, float], prefacto
     point's own sigma (drawn in ``noise``), as the runs' batch-means intervals say."""
     points = []
     for size in SIZES:
-        l_r = _l_r(SIZES[size][0])
+        l_r = relaxation_distance_of(size)
         for _ in range(FRACTIONS_PER_SIZE):
             sigma = rng.uniform(*noise)
             points.append((l_r, prefactor * l_r**exponent * math.exp(rng.normal(0.0, sigma)), sigma))
@@ -280,7 +280,7 @@ def _synthetic_points(rng, exponent: float, noise: tuple[float, float], prefacto
 
 def test_relaxation_distances_are_the_seeds():
     for size, l_r in SEED_L_R.items():
-        assert _l_r(SIZES[size][0]) == pytest.approx(l_r, rel=3e-3)  # seed 000 quotes 3 digits
+        assert relaxation_distance_of(size) == pytest.approx(l_r, rel=3e-3)  # seed 000 quotes 3 digits
 
 
 def test_planted_exponent_is_inside_its_interval_at_the_nominal_rate():
@@ -314,7 +314,7 @@ def test_planted_exponent_0_3_is_told_apart_from_0_5():
 
 
 def test_points_that_cannot_be_fitted_are_left_out():
-    l61, l200 = _l_r(SIZES["d61um"][0]), _l_r(SIZES["d200um"][0])
+    l61, l200 = relaxation_distance_of("d61um"), relaxation_distance_of("d200um")
     # runs without clusters (NaN) or without an interval (sigma 0) are no points
     assert power_law_of([(l61, 0.01, 0.1), (l61, math.nan, math.nan), (l200, 0.05, 0.0)]) is None
     # one l_R: no slope

@@ -271,6 +271,15 @@ def _miscount(path: Path) -> None:
     path.write_bytes(data.replace(b"\n640\n(", b"\n639\n(", 1))
 
 
+def partial_copy(source: Path, case: Path) -> Path:
+    """A copy of a finished run recorded as partial, as if it had been stopped after its last write."""
+    shutil.copytree(source, case)
+    record = read_record(case)
+    record["status"] = "partial"
+    (case / RUN_RECORD).write_text(json.dumps(record))
+    return case
+
+
 BREAKS = {
     "truncated lagrangian file": (lambda t: _truncate(t / "lagrangian" / "cloud" / "d"), "ends before its end divider"),
     "missing lagrangian file": (lambda t: (t / "lagrangian" / "cloud" / "U").unlink(), "missing"),
@@ -282,11 +291,7 @@ BREAKS = {
 @pytest.mark.parametrize("how", list(BREAKS))
 def test_incomplete_latest_time_is_set_aside(finished, tmp_path, how):
     source, spec, _, _, _ = finished
-    case = tmp_path / "run"
-    shutil.copytree(source, case)
-    record = read_record(case)
-    record["status"] = "partial"
-    (case / RUN_RECORD).write_text(json.dumps(record))
+    case = partial_copy(source, tmp_path / "run")
     breaker, reason = BREAKS[how]
     breaker(case / "0.1")
     kept = files_state(case / "0.1")
@@ -305,11 +310,7 @@ def test_incomplete_latest_time_is_set_aside(finished, tmp_path, how):
 
 def test_run_resumed_from_a_set_aside_write_equals_the_run_in_one_go(finished, tmp_path):
     source, spec, _, _, _ = finished
-    case = tmp_path / "run"
-    shutil.copytree(source, case)
-    record = read_record(case)
-    record["status"] = "partial"
-    (case / RUN_RECORD).write_text(json.dumps(record))
+    case = partial_copy(source, tmp_path / "run")
     _truncate(case / "0.1" / "lagrangian" / "cloud" / "positions")
     lines: list[str] = []
     start = time.perf_counter()

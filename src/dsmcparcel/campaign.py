@@ -27,7 +27,7 @@ from .riser import PRESETS, RiserParameters
 from .runs import RunSpec
 from .sweep import SweepError, estimated_cost
 
-__all__ = ["SIZES", "CampaignRun", "campaign_specs"]
+__all__ = ["SIZES", "CampaignRun", "campaign_specs", "relaxation_distance_of", "terminal_velocity_of"]
 
 STUDY = "cluster_campaign"
 
@@ -66,20 +66,24 @@ class CampaignRun:
         return f"{self.size}-alpha{self.solid_fraction:g}-cells{self.cells}"
 
 
-def _l_r(diameter: float) -> float:
+def terminal_velocity_of(size: str) -> float:
+    """Morsi-Alexander terminal velocity of a Table 1 size [m/s]."""
     base = PRESETS["d61um"]
-    v_t = terminal_velocity(diameter, base.particle_density, base.gas_density, base.gas_viscosity)
-    return relaxation_distance(v_t, GRAVITY)
+    return terminal_velocity(SIZES[size][0], base.particle_density, base.gas_density, base.gas_viscosity)
+
+
+def relaxation_distance_of(size: str) -> float:
+    """l_R = v_t^2/g (Eq. 18-19) of a Table 1 size [m]."""
+    return relaxation_distance(terminal_velocity_of(size), GRAVITY)
 
 
 def params_for(run: CampaignRun, relaxation_times: float, parcels_per_cell: float,
                max_collision_probability: float) -> tuple[RiserParameters, float]:
     """The riser parameters of ``run`` and its snapshot interval [s]."""
     diameter, superficial = SIZES[run.size]
-    scale = math.sqrt(_l_r(diameter) / _l_r(SIZES["d61um"][0]))
+    scale = math.sqrt(relaxation_distance_of(run.size) / relaxation_distance_of("d61um"))
     base = PRESETS["d61um"]
-    v_t = terminal_velocity(diameter, base.particle_density, base.gas_density, base.gas_viscosity)
-    tau_r = v_t / GRAVITY
+    tau_r = terminal_velocity_of(run.size) / GRAVITY
     params = dataclasses.replace(
         base, diameter=diameter, superficial_velocity=superficial, solid_fraction=run.solid_fraction,
         width=round(REFERENCE_BOX[0] * scale, 4), height=round(REFERENCE_BOX[1] * scale, 4),

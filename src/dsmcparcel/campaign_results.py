@@ -28,12 +28,13 @@ from typing import Any
 
 import numpy as np
 
-from .campaign import REFERENCE_CELLS, SIZES, CampaignRun, _l_r
+from .campaign import REFERENCE_CELLS, SIZES, CampaignRun, relaxation_distance_of, terminal_velocity_of
 from .clusters import ClusterOptions
 from .figures import _figure, _save
 from .powerlaw import fit_power_law
 from .runs import RunSpec
-from .runstats import StatisticsError, analyse_finished_run, clean_json
+from .report import json_safe
+from .runstats import StatisticsError, analyse_finished_run
 
 __all__ = ["metric_options", "power_law_of", "write_results"]
 
@@ -163,7 +164,7 @@ def _fig6(runs: dict[str, CampaignRun], per_run: dict[str, Any], fit: dict[str, 
         d, sigma = _point(r)
         if not math.isfinite(d):
             continue
-        l_r = _l_r(SIZES[run.size][0])
+        l_r = relaxation_distance_of(run.size)
         xs.append(l_r)
         jitter = l_r * (1 + 0.08 * math.log(run.solid_fraction / 0.004))
         ax.errorbar([jitter], [d], yerr=[[d - d * math.exp(-1.96 * sigma)], [d * math.exp(1.96 * sigma) - d]],
@@ -224,7 +225,7 @@ def _slip(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
     for name, r in per_run.items():
         s = r["statistics"]
         x, y = s["clustering_degree"], s["slip_velocity"]
-        v_t = _terminal(runs[name])
+        v_t = terminal_velocity_of(runs[name].size)
         if x.get("value") is None or y.get("value") is None:
             continue
         ax.errorbar([x["value"]], [-y["value"] / v_t], xerr=[x.get("ci95") or 0], yerr=[(y.get("ci95") or 0) / v_t],
@@ -240,10 +241,6 @@ def _slip(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
     return _save(figure, path, 100)
 
 
-def _terminal(run: CampaignRun) -> float:
-    return math.sqrt(_l_r(SIZES[run.size][0]) * 9.81)
-
-
 def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: Path, results: Path,
                   say: Callable[[str], None] = print) -> dict[str, Any]:
     """Analyse the finished runs and write record.json, README.md and the figures into ``results``."""
@@ -255,7 +252,7 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         for n in names:
             if n in source:
                 d, s = _point(source[n])
-                out.append((_l_r(SIZES[runs[n].size][0]), d, s))
+                out.append((relaxation_distance_of(runs[n].size), d, s))
         return out
 
     reference = [n for n in per_run if not runs[n].is_variant]
@@ -296,7 +293,7 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         "power_laws": fits,
         "total_wall_time": total_wall,
         "runs": {n: {"size": runs[n].size, "solid_fraction": runs[n].solid_fraction, "cells": runs[n].cells,
-                     "relaxation_distance": _l_r(SIZES[runs[n].size][0]),
+                     "relaxation_distance": relaxation_distance_of(runs[n].size),
                      **{k: v for k, v in r.items() if k != "series"},
                      "metric_thresholds": ({k: metric[n][k] for k in ("statistics", "d_cl_distribution")}
                                            if n in metric else None),
@@ -305,7 +302,7 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
                  for n, r in per_run.items()},
         "figures": figures,
     }
-    (results / "record.json").write_text(json.dumps(clean_json(document), indent=1, allow_nan=False) + "\n")
+    (results / "record.json").write_text(json.dumps(json_safe(document), indent=1, allow_nan=False) + "\n")
     (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, common, fits, figures, total_wall))
     say(f"cluster_campaign: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
     return document

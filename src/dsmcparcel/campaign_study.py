@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from .campaign import DEFAULT_FRACTIONS, MAX_COLLISION_PROBABILITY, PARCELS_PER_CELL, SIZES, STUDY, campaign_specs
+from .campaign_results import write_results
 from .openfoam import PROJECT_DIR
 from .sweep import SweepError, add_matrix_arguments, run_matrix
 
@@ -55,7 +56,5 @@ def main(argv: list[str] | None = None) -> int:
     except SweepError as error:
         print(error, file=sys.stderr)
         return 2
-    from .campaign_results import write_results
-
     write_results(specs, runs, args.runs, args.results, say=lambda line: print(line, flush=True))
     return 0

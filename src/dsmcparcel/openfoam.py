@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import subprocess
 from pathlib import Path
 
 PROJECT_DIR = Path(__file__).resolve().parents[2]
@@ -22,3 +23,13 @@ def foam_env() -> dict[str, str]:
     env["PATH"] = f"{platform / 'bin'}:{env.get('PATH', '')}"
     env["LD_LIBRARY_PATH"] = f"{platform / 'lib'}:{env.get('LD_LIBRARY_PATH', '')}"
     return env
+
+
+def foam_process(case: Path, args: list[str], log: Path, ranks: int = 1) -> subprocess.Popen[bytes]:
+    """Start OpenFOAM application ``args[0]`` on ``case`` with its output in ``log``;
+    under mpirun with -parallel on more than one rank."""
+    command = [args[0], "-case", str(case), *args[1:]]
+    if ranks > 1:
+        command = ["mpirun", "--allow-run-as-root", "-np", str(ranks), *command, "-parallel"]
+    with log.open("wb") as out:  # the child keeps its own copy of the descriptor
+        return subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT, env=foam_env())

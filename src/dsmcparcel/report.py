@@ -41,6 +41,7 @@ __all__ = [
     "ParticleProperties",
     "ReportOptions",
     "analyse_case",
+    "json_safe",
     "compare",
     "make_report",
     "read_particle_properties",
@@ -299,14 +300,14 @@ def compare(analyses: Sequence[CaseAnalysis]) -> Comparison:
 # ----- writing ------------------------------------------------------------------
 
 
-def _clean(value: Any) -> Any:
+def json_safe(value: Any) -> Any:
     """JSON-safe: NaN and infinities become null, numpy scalars plain numbers."""
     if isinstance(value, dict):
-        return {str(k): _clean(v) for k, v in value.items()}
+        return {str(k): json_safe(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_clean(v) for v in value]
+        return [json_safe(v) for v in value]
     if isinstance(value, np.ndarray):
-        return _clean(value.tolist())
+        return json_safe(value.tolist())
     if isinstance(value, (np.integer,)):
         return int(value)
     if isinstance(value, (float, np.floating)):
@@ -478,7 +479,7 @@ def write_report(analysis: CaseAnalysis, comparison: Comparison, options: Report
         "notes": analysis.notes,
         "figures": names,
     }  # fmt: skip
-    (out / "report.json").write_text(json.dumps(_clean(document), indent=2, allow_nan=False) + "\n")
+    (out / "report.json").write_text(json.dumps(json_safe(document), indent=2, allow_nan=False) + "\n")
     (out / "report.md").write_text(_markdown(analysis, comparison, summary, rows, names, options.clusters))
     return out
 

@@ -14,7 +14,7 @@ run shared by every axis.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .riser import PRESETS, RiserParameters
@@ -55,6 +55,13 @@ class Setting:
     max_collision_probability: float = AXES["max_collision_probability"]
     seed: int = int(AXES["seed"])
     box: int = int(AXES["box"])
+
+    @staticmethod
+    def of(params: RiserParameters) -> Setting:
+        """The setting that ``params`` were made from (the inverse of ``params``)."""
+        box = round(params.width / REFERENCE_WIDTH)
+        return Setting(parcels_per_cell=params.parcels / (params.ny * params.nz), cells=params.ny // box,
+                       max_collision_probability=params.max_collision_probability, seed=params.seed, box=box)
 
     @property
     def name(self) -> str:
@@ -122,7 +129,3 @@ def study_specs(
         raise SweepError(f"{STUDY}: {error}") from error
     specs.sort(key=estimated_cost)
     return specs, along
-
-
-def setting_of(name: str, specs: Iterable[RunSpec]) -> RunSpec:
-    return next(s for s in specs if s.name == name)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import asdict
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -24,7 +25,8 @@ import numpy as np
 
 from .figures import _figure, _save
 from .runs import RunSpec
-from .runstats import StatisticsError, analyse_finished_run, clean_json
+from .report import json_safe
+from .runstats import StatisticsError, analyse_finished_run
 
 __all__ = ["STATISTICS", "axis_errors", "cheapest_within", "write_results"]
 
@@ -236,14 +238,7 @@ def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: P
             continue
         analysed["statistics"]["d_cl_common_grid"] = common["statistics"]["d_cl"]
         per_run[spec.name] = analysed
-    axis_values: dict[str, dict[str, float]] = {}
-    for spec in specs:
-        p = spec.params
-        axis_values[spec.name] = {
-            "parcels_per_cell": p.parcels / (p.ny * p.nz), "cells": p.ny / round(p.width / 0.1),
-            "max_collision_probability": p.max_collision_probability, "seed": p.seed,
-            "box": round(p.width / 0.1),
-        }
+    axis_values = {spec.name: asdict(Setting.of(spec.params)) for spec in specs}
     wall = {n: r["wall_time"] for n, r in per_run.items()}
     errors = axis_errors(along, per_run, axis_values)
     verdicts = {stat: cheapest_within(errors, wall, stat) for stat in STATISTICS}
@@ -262,7 +257,7 @@ def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: P
         "runs": {n: {k: v for k, v in r.items() if k not in ("series",)} for n, r in per_run.items()},
         "plots": plots,
     }
-    (results / "record.json").write_text(json.dumps(clean_json(document), indent=1, allow_nan=False) + "\n")
+    (results / "record.json").write_text(json.dumps(json_safe(document), indent=1, allow_nan=False) + "\n")
     (results / "README.md").write_text(_markdown(specs, per_run, errors, verdicts, alike, plots))
     say(f"riser_resolution: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
     return document

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from .openfoam import PROJECT_DIR
 from .resolution import AXES, DEFAULT_VALUES, STUDY, study_specs
+from .resolution_results import write_results
 from .sweep import SweepError, add_matrix_arguments, run_matrix
 
 RUNS = PROJECT_DIR / "run" / STUDY
@@ -52,7 +53,5 @@ def main(argv: list[str] | None = None) -> int:
     except SweepError as error:
         print(error, file=sys.stderr)
         return 2
-    from .resolution_results import write_results
-
     write_results(specs, along, args.runs, args.results, say=lambda line: print(line, flush=True))
     return 0

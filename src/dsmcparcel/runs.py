@@ -25,7 +25,6 @@ its end time is finished and is skipped.
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import os
@@ -41,9 +40,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from foamlib import FoamFile
+from foamlib import FoamCase, FoamFile
 
-from .openfoam import PROJECT_DIR, foam_env
+from .openfoam import PROJECT_DIR, foam_process
 from .riser import RiserParameters, write_riser_case
 
 __all__ = [
@@ -147,17 +146,9 @@ def _write_record(case: Path, record: dict[str, Any]) -> None:
 # ----- complete and incomplete time directories ------------------------------------
 
 
-def _is_time(name: str) -> bool:
-    try:
-        float(name)
-    except ValueError:
-        return False
-    return True
-
-
 def _times(folder: Path) -> list[str]:
-    names = [p.name for p in folder.iterdir() if p.is_dir() and _is_time(p.name)] if folder.is_dir() else []
-    return sorted(names, key=float)
+    """The time directories of a case or processor folder, in time order (foamlib's listing)."""
+    return [t.name for t in FoamCase(folder) if math.isfinite(t.time)] if folder.is_dir() else []
 
 
 _COUNT = re.compile(rb"\n(\d+)\s*\n?\(")
@@ -278,8 +269,7 @@ def _write_case(case: Path, spec: RunSpec, ranks: int) -> None:
     tmp = case.with_name(case.name + ".writing")
     if tmp.exists():
         shutil.rmtree(tmp)  # a case write cut short: only the runner writes here
-    params = dataclasses.replace(spec.params)
-    write_riser_case(tmp, params)
+    write_riser_case(tmp, spec.params)
     with FoamFile(tmp / "system" / "controlDict") as control:
         control["functions"] = {
             "snapshots": {
@@ -303,17 +293,9 @@ def _write_case(case: Path, spec: RunSpec, ranks: int) -> None:
     tmp.rename(case)
 
 
-def _foam(case: Path, args: list[str], log: Path, ranks: int = 1) -> subprocess.Popen[bytes]:
-    command = [args[0], "-case", str(case), *args[1:]]
-    if ranks > 1:
-        command = ["mpirun", "--allow-run-as-root", "-np", str(ranks), *command, "-parallel"]
-    out = log.open("wb")
-    return subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT, env=foam_env())
-
-
-def _check(case: Path, args: list[str], ranks: int = 1) -> None:
+def _check(case: Path, args: list[str]) -> None:
     log = case / f"log.{args[0]}"
-    process = _foam(case, args, log, ranks)
+    process = foam_process(case, args, log)
     if process.wait() != 0:
         raise RunError(f"{case}: {args[0]} failed (exit {process.returncode}); see {log}")
 
@@ -389,7 +371,8 @@ def execute_run(
     state = run_state(case, spec, announce)
     if state.status == "finished":
         return read_record(case) or {}
-    if state.status == "partial" and state.restart_time is None and read_record(case).get("status") == "finished":
+    record = read_record(case) or {}
+    if state.status == "partial" and state.restart_time is None and record.get("status") == "finished":
         raise RunError(f"{case}: finished at an earlier end time but has no complete write to extend from")
     if state.status == "new":
         _write_case(case, spec, ranks)
@@ -418,7 +401,7 @@ def execute_run(
     record["status"] = "running"  # not finished until this segment says so, also when extending
     _write_record(case, record)  # a kill from here on leaves a segment that the next start closes
     started = time.perf_counter()
-    process = _foam(case, ["dsmcParcelFoam"], log, ranks)
+    process = foam_process(case, ["dsmcParcelFoam"], log, ranks)
     stop = threading.Event()
 
     def watch() -> None:

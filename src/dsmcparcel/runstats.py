@@ -32,14 +32,15 @@ import pyvista as pv
 from .batchmeans import batch_mean, mean_of_batches, mser_start, steadiness
 from .clusters import ClusterOptions, analyse_snapshot
 from .physics import terminal_velocity
+from .report import json_safe
 from .runs import SNAPSHOT_DIR, RunSpec, read_record
 
 #: The shortest transient [tau_R]: in the 61.3 um riser the solid-fraction variance grows
 #: for 60-75 tau_R from the uniform start in every run of the resolution study
 MIN_TRANSIENT_TAU_R = 75.0
 
-__all__ = ["RISER_COLUMNS", "FieldSnapshot", "StatisticsError", "analyse_finished_run", "clean_json",
-           "read_riser_series", "read_snapshots", "run_statistics"]
+__all__ = ["RISER_COLUMNS", "FieldSnapshot", "StatisticsError", "analyse_finished_run", "read_riser_series",
+           "read_snapshots", "run_statistics"]
 
 RISER_COLUMNS = ("time", "deltaT", "superficialVelocity", "dpdz", "gasMeanU", "particleMeanU", "slip",
                  "normalisedVariance", "parcels", "deltaTLimit", "clippedCells")
@@ -185,11 +186,10 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
     window = t >= t_start
     tw = t[window]
     n_cells = params.ny * params.nz
-    ppc = params.parcels / n_cells
     # var(alphap)/mean^2: the normalised variance times the Poisson value's
     # (1 - 1/n_cells)/ppc; once clusters form it is set by them, while the
     # normalised variance grows with the parcels per cell by its definition
-    relative = riser["normalisedVariance"] * (1 - 1 / n_cells) / ppc
+    relative = riser["normalisedVariance"] * (1 - 1 / n_cells) / (params.parcels / n_cells)
     stats: dict[str, Any] = {
         "slip_velocity": _stat(tw, riser["slip"][window], n_batches),
         "normalised_variance": _stat(tw, riser["normalisedVariance"][window], n_batches),
@@ -204,38 +204,37 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
     max_alphap = max((float(s.alphap.max()) for s in snaps), default=math.nan)
     snaps = [coarsened(s, coarsen) for s in snaps]
     dy, dz = coarsen * params.width / params.ny, coarsen * params.height / params.nz
-    ppc *= coarsen**2
     area = params.width * params.height
-    ts, degree, per_area, variance = [], [], [], []
-    width_rows: list[tuple[float, float]] = []  # (time, d_cl) of every V cluster
-    velocity_rows: dict[str, list[tuple[float, float, float]]] = {"V": [], "inverse-V": []}
+    ts, degree, per_area = [], [], []
+    # (time, value) of every V cluster's width and of every V / inverse-V cluster's velocity
+    rows: dict[str, list[tuple[float, float]]] = {"d_cl": [], "velocity_V": [], "velocity_V_relative": [],
+                                                  "velocity_inverse_V": [], "velocity_inverse_V_relative": []}
     for snap in snaps:
-        found = analyse_snapshot(snap.alphap, dy, dz, snap.Up[..., 2], time=snap.time, parcels_per_cell=ppc,
-                                 options=options)
+        found = analyse_snapshot(snap.alphap, dy, dz, snap.Up[..., 2], time=snap.time, options=options)
         ts.append(snap.time)
         degree.append(found.clustering_degree)
         per_area.append(found.n_clusters / area)
-        variance.append(found.normalised_variance)
-        width_rows += [(snap.time, c.width) for c in found.of_shape("V")]
-        for shape in velocity_rows:
-            velocity_rows[shape] += [(snap.time, c.mean_particle_velocity_z,
-                                      c.mean_particle_velocity_z - found.mean_particle_velocity_z)
-                                     for c in found.of_shape(shape)]
+        rows["d_cl"] += [(snap.time, c.width) for c in found.of_shape("V")]
+        for shape, key in (("V", "velocity_V"), ("inverse-V", "velocity_inverse_V")):
+            for c in found.of_shape(shape):
+                rows[key].append((snap.time, c.mean_particle_velocity_z))
+                rows[f"{key}_relative"].append((snap.time, c.mean_particle_velocity_z - found.mean_particle_velocity_z))
     ts_arr = np.asarray(ts)
     stats["clustering_degree"] = _stat(ts_arr, np.asarray(degree), n_batches)
     stats["clusters_per_area"] = _stat(ts_arr, np.asarray(per_area), n_batches)
-    widths = np.array(width_rows) if width_rows else np.empty((0, 2))
-    stats["d_cl"] = _per_batch_mean(widths, ts_arr, n_batches)
-    stats["log_d_cl"] = _per_batch_mean(np.column_stack([widths[:, 0], np.log(widths[:, 1])])
-                                        if len(widths) else widths, ts_arr, n_batches)
-    for shape, rows in velocity_rows.items():
-        arr = np.array([(r[0], r[1]) for r in rows]) if rows else np.empty((0, 2))
-        rel = np.array([(r[0], r[2]) for r in rows]) if rows else np.empty((0, 2))
-        key = "V" if shape == "V" else "inverse_V"
-        stats[f"velocity_{key}"] = _per_batch_mean(arr, ts_arr, n_batches)
-        stats[f"velocity_{key}_relative"] = _per_batch_mean(rel, ts_arr, n_batches)
-    d = widths[:, 1] if len(widths) else np.empty(0)
-    steps = int(len(t))
+    table = {key: np.array(r, dtype=np.float64).reshape(-1, 2) for key, r in rows.items()}
+    table["log_d_cl"] = np.column_stack([table["d_cl"][:, 0], np.log(table["d_cl"][:, 1])])
+    for key in ("d_cl", "log_d_cl", "velocity_V", "velocity_V_relative", "velocity_inverse_V",
+                "velocity_inverse_V_relative"):
+        stats[key] = _per_batch_mean(table[key], ts_arr, n_batches)
+    d = table["d_cl"][:, 1]
+
+    def quantiles(scale: float) -> dict[str, float]:
+        names = ("median", "p10", "p90")
+        if not len(d):
+            return {n: math.nan for n in names}
+        return {n: float(np.percentile(d, q)) / scale for n, q in zip(names, (50, 10, 90), strict=True)}
+
     return {
         "analysis_grid": {"ny": params.ny // coarsen, "nz": params.nz // coarsen, "coarsen": coarsen},
         "window": {"start": float(t_start), "mser_start": float(mser), "end": float(t[-1]), "tau_R": tau_r,
@@ -244,17 +243,13 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
         "statistics": stats,
         "d_cl_distribution": {
             "n_V": int(len(d)),
-            "median": float(np.median(d)) if len(d) else math.nan,
-            "p10": float(np.percentile(d, 10)) if len(d) else math.nan,
-            "p90": float(np.percentile(d, 90)) if len(d) else math.nan,
-            "median_cells": float(np.median(d) / dy) if len(d) else math.nan,
-            "p10_cells": float(np.percentile(d, 10) / dy) if len(d) else math.nan,
-            "p90_cells": float(np.percentile(d, 90) / dy) if len(d) else math.nan,
-            "values": [float(x) for x in d],
+            **quantiles(1.0),
+            **{f"{n}_cells": v for n, v in quantiles(dy).items()},
+            "values": d.tolist(),
         },
-        "cluster_counts": {"V": len(velocity_rows["V"]), "inverse_V": len(velocity_rows["inverse-V"])},
+        "cluster_counts": {"V": len(rows["velocity_V"]), "inverse_V": len(rows["velocity_inverse_V"])},
         "time_step_limits": {str(k): int(c) for k, c in zip(limits, counts, strict=True)},
-        "steps": steps,
+        "steps": int(len(t)),
         "max_cell_solid_fraction": max_alphap,
         "clipped_steps": int(np.count_nonzero(riser["clippedCells"][window] > 0)),
         "series": _compact_series(riser, ts_arr, np.asarray(degree)),
@@ -287,19 +282,6 @@ def _compact_series(riser: dict[str, np.ndarray], ts: np.ndarray, degree: np.nda
 ANALYSIS_VERSION = 4
 
 
-def clean_json(value: Any) -> Any:
-    """JSON-safe: NaN and infinities become null, numpy scalars plain numbers."""
-    if isinstance(value, dict):
-        return {str(k): clean_json(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [clean_json(v) for v in value]
-    if isinstance(value, (np.floating, float)):
-        return float(value) if math.isfinite(value) else None
-    if isinstance(value, np.integer):
-        return int(value)
-    return value
-
-
 def analyse_finished_run(spec: RunSpec, case: Path, cache: Path,
                          options: ClusterOptions = ClusterOptions(), coarsen: int = 1) -> dict[str, Any] | None:
     """The statistics of a finished run with its record and costs, cached in ``cache``
@@ -328,7 +310,7 @@ def analyse_finished_run(spec: RunSpec, case: Path, cache: Path,
     }
     cache.parent.mkdir(parents=True, exist_ok=True)
     tmp = cache.with_suffix(".tmp")
-    tmp.write_text(json.dumps(clean_json(result), indent=1, allow_nan=False) + "\n")
+    tmp.write_text(json.dumps(json_safe(result), indent=1, allow_nan=False) + "\n")
     tmp.replace(cache)
     return json.loads(cache.read_text())
 

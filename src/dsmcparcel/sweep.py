@@ -151,43 +151,37 @@ def run_matrix(
     # one at a time: cheapest first, so results come early; several at once: dearest first,
     # so the long runs do not end alone (longest-processing-time-first scheduling)
     todo.sort(key=estimated_cost, reverse=jobs > 1 and not cheapest_first)
-    clock = _Clock(total=sum(estimated_cost(s) for s in specs))
-    for spec in specs:
-        if spec.name in records:
-            clock.done += estimated_cost(spec)
-            clock.spent += records[spec.name].get("wall_time", 0.0)
+    clock = _Clock(total=sum(estimated_cost(s) for s in specs),
+                   done=sum(estimated_cost(s) for s in specs if s.name in records),
+                   spent=sum(r.get("wall_time", 0.0) for r in records.values()))
     say(f"{study}: {len(specs)} runs, {len(records)} finished, {len(todo)} to run "
         f"({ranks} rank{'s' if ranks > 1 else ''} each, {jobs} at a time)")
     lock = threading.Lock()
     running: dict[str, Progress] = {}
+    cost = {s.name: estimated_cost(s) for s in specs}
 
     def report(progress: Progress) -> None:
         with lock:
             running[progress.name] = progress
-            spec = next(s for s in specs if s.name == progress.name)
             fraction = min(max(progress.fraction, 0.0), 1.0)
-            part = sum(estimated_cost(next(s for s in specs if s.name == p.name)) * min(max(p.fraction, 0), 1)
-                       for p in running.values())
-            walls = sum(p.wall for p in running.values()) / max(len(running), 1) * len(running) / jobs
-            left_run = progress.left
-            left_all = clock.left(part, walls)
-            say(f"{study}: [{len(records)}/{len(specs)} done] {spec.name}: t = {progress.simulated:.4g} of "
+            part = sum(cost[p.name] * min(max(p.fraction, 0.0), 1.0) for p in running.values())
+            left_all = clock.left(part, sum(p.wall for p in running.values()) / jobs)
+            say(f"{study}: [{len(records)}/{len(specs)} done] {progress.name}: t = {progress.simulated:.4g} of "
                 f"{progress.end_time:g} s ({100 * fraction:.0f}%), {_minutes(progress.wall)} so far, "
-                f"about {_minutes(left_run)} left; the matrix about {_minutes(left_all)} left")
+                f"about {_minutes(progress.left)} left; the matrix about {_minutes(left_all)} left")
 
-    def one(spec: RunSpec) -> tuple[RunSpec, dict[str, Any]]:
+    def one(spec: RunSpec) -> None:
         record = execute_run(runs / spec.name, spec, ranks, on_progress=report,
                              progress_interval=progress_interval, announce=say)
         with lock:
             running.pop(spec.name, None)
             records[spec.name] = record
-            clock.done += estimated_cost(spec)
+            clock.done += cost[spec.name]
             clock.spent += record.get("wall_time", 0.0)
             say(f"{study}: [{len(records)}/{len(specs)} done] {spec.name} finished in "
                 f"{_minutes(record.get('wall_time', math.nan))}; the matrix about {_minutes(clock.left())} left")
         if on_finished is not None:
             on_finished(spec, record)
-        return spec, record
 
     if jobs == 1:
         for spec in todo:
