@@ -122,6 +122,16 @@ def _valid(r: dict[str, Any]) -> bool:
     return r.get("clipped_steps", 0) == 0
 
 
+def _log_axes_or_note(ax: Any, has_points: bool) -> bool:
+    """Log-log axes for the points, or a note where there are none (log axes need data)."""
+    if has_points:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+    else:
+        ax.text(0.5, 0.5, "no run with V clusters yet", transform=ax.transAxes, ha="center")
+    return has_points
+
+
 def _fig5(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> Path:
     figure = _figure((800, 560), 100)
     ax = figure.add_subplot()
@@ -140,12 +150,8 @@ def _fig5(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
         for x, (_, r) in zip(a, rows, strict=True):
             if not _valid(r):
                 ax.plot([x], [r["d_cl_distribution"]["median"] * 1e3], "x", color="k", ms=10)
-    if ax.lines:
-        ax.set_xscale("log")
-        ax.set_yscale("log")
+    if _log_axes_or_note(ax, bool(ax.lines)):
         ax.legend(fontsize=8)
-    else:
-        ax.text(0.5, 0.5, "no run with V clusters yet", transform=ax.transAxes, ha="center")
     ax.set_xlabel(r"mean solid volume fraction $\bar\alpha_p$")
     ax.set_ylabel(r"V-cluster width $d_{cl}$ (mm)")
     ax.set_title("Fig. 5 (x: clipped at alphacMin, outside the model)", fontsize=9)
@@ -181,11 +187,7 @@ def _fig6(runs: dict[str, CampaignRun], per_run: dict[str, Any], fit: dict[str, 
             ax.plot(x, c * mid**k * (x / mid) ** SEED_EXPONENT, "k:", label="slope 0.5 (seed 000)")
     for size, colour in COLOURS.items():
         ax.plot([], [], "o", color=colour, label=size)
-    if xs:
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-    else:
-        ax.text(0.5, 0.5, "no run with V clusters yet", transform=ax.transAxes, ha="center")
+    _log_axes_or_note(ax, bool(xs))
     ax.set_xlabel(r"relaxation distance $l_R = v_t^2/g$ (m)")
     ax.set_ylabel(r"V-cluster width $d_{cl}$ (m): geometric mean, 95 %; band 10-90 %")
     ax.set_title("Fig. 6 (solid fractions spread left to right; open: clipped)", fontsize=9)
