@@ -30,11 +30,9 @@ from dsmcparcel.cloudcase import CloudSettings, write_cloud_case
 from dsmcparcel.lagrangian import convert_to_coordinates, write_cloud
 from dsmcparcel.mesh import PeriodicBox
 from dsmcparcel.openfoam import foam_env
+from dsmcparcel.series import COLLISION_COLUMNS, read_collision_series
 
-COLUMNS = (
-    "time dt nParcels nColl nEvents collFreq meanP maxPi maxPpair nSubMax nSubCells nOverflow "
-    "T Txx Tyy Tzz Ux Uy Uz Px Py Pz Pscale M Etrans Erot"
-).split()
+COLUMNS = COLLISION_COLUMNS
 
 RHO_P = 1780.0
 
@@ -252,17 +250,8 @@ def run_segments(case: Path, spec: GasSpec, edges: list[float], c: float, parall
 
 
 def all_statistics(case: Path, model: str, cloud: str = "cloud") -> dict[str, np.ndarray]:
-    """collisions.dat of every start time (segments) joined in time order."""
-    root = case / "postProcessing" / cloud / model
-    parts = []
-    for folder in sorted(root.iterdir(), key=lambda p: float(p.name)):
-        data = np.loadtxt(folder / "collisions.dat", comments="#", ndmin=2)
-        parts.append(data)
-    data = np.vstack(parts)
-    data = data[np.argsort(data[:, 0], kind="stable")]
-    if np.any(np.diff(data[:, 0]) <= 0):
-        raise AssertionError(f"{root}: the segments overlap (a restart from an earlier time)")
-    return {name: data[:, k] for k, name in enumerate(COLUMNS)}
+    """collisions.dat of every start time (segments) joined in time order (dsmcparcel.series)."""
+    return read_collision_series(case, model, cloud)
 
 
 # ---------------------------------------------------------------------------

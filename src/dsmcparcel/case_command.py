@@ -42,7 +42,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         + ", ".join(PRESETS),
     )
     parser.add_argument("preset", choices=sorted(PRESETS), help="starting parameters")
-    parser.add_argument("case_dir", type=Path, help="folder to write the case into")
+    parser.add_argument("case_dir", type=Path,
+                        help="folder to write the case into: new or empty (see --force)")
+    parser.add_argument("--force", action="store_true",
+                        help="write into a folder that is not empty: the case's dictionaries, mesh and "
+                        "initial time 0 are rewritten; other time folders, processor* and postProcessing "
+                        "are left as they are and named")
     types = {f.name: f.type for f in dataclasses.fields(RiserParameters)}
     for name, text in _OPTIONS.items():
         kind = int if "int" in str(types[name]) else (str if "str" in str(types[name]) else float)
@@ -56,10 +61,46 @@ def run(args: argparse.Namespace) -> int:
         params = dataclasses.replace(PRESETS[args.preset], **changes)
     except ValueError as error:
         raise SystemExit(f"dsmcparcel case: {error}")
-    case = write_riser_case(args.case_dir, params)
+    target: Path = args.case_dir
+    if target.exists() and not target.is_dir():
+        raise SystemExit(f"dsmcparcel case: {target} is a file, not a folder")
+    held = sorted(p.name for p in target.iterdir()) if target.is_dir() else []
+    case_files = [name for name in held if _is_case_entry(name)]
+    if case_files and not args.force:
+        raise SystemExit(f"dsmcparcel case: {target} is not empty: it holds a case or results "
+                         f"({_listing(case_files)}); give a new folder, or --force to rewrite the case in it")
+    kept = [name for name in held if name != "0" and (_is_time(name) or name.startswith("processor")
+                                                       or name == "postProcessing")]
+    case = write_riser_case(target, params)
+    if "0" in held:
+        print(f"dsmcparcel case: rewrote the initial time {target / '0'} (--force)")
+    if kept:
+        restart = any(_is_time(name) or name.startswith("processor") for name in kept)
+        print(f"dsmcparcel case: left as they were in {target}: {_listing(kept)} (from an earlier run"
+              + ("; startFrom latestTime would continue from them: move them away to start from 0)"
+                 if restart else ")"))
     print(
         f"dsmcparcel case: wrote {case} ({params.ny}x{params.nz} cells, {params.parcels} parcels of "
         f"{params.diameter * 1e6:.1f} um, {params.particles_per_parcel:.4g} particles each, "
         f"v_t = {params.terminal_velocity:.4f} m/s)"
     )
     return 0
+
+
+def _is_case_entry(name: str) -> bool:
+    """Part of a case or of its results (scripts such as a tutorial's Allrun are not)."""
+    return (name in ("system", "constant", "postProcessing", "riserParameters.json") or _is_time(name)
+            or name.startswith("processor"))
+
+
+def _is_time(name: str) -> bool:
+    try:
+        float(name)
+    except ValueError:
+        return False
+    return True
+
+
+def _listing(names: list[str], shown: int = 5) -> str:
+    more = len(names) - shown
+    return ", ".join(names[:shown]) + (f" and {more} more" if more > 0 else "")

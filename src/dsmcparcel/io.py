@@ -42,6 +42,8 @@ import pyvista as pv
 import vtk
 from foamlib import FoamCase, FoamFieldFile, FoamFile
 
+from .writes import split_times
+
 __all__ = [
     "CLOUD_NAME",
     "CaseError",
@@ -259,7 +261,10 @@ class Case:
         missing = [name for name in _MESH_FILES if not _exists(mesh_dir / name)]
         if missing:
             raise CaseError(mesh_dir, f"no mesh: missing {', '.join(missing)} (run blockMesh)")
-        directories = [t for t in FoamCase(self.path) if math.isfinite(t.time)]
+        # Only complete writes (dsmcparcel.writes): a time cut off by a kill is skipped, and said
+        split = self._split = split_times([self.path])
+        self.incomplete_times: tuple[str, ...] = split.incomplete
+        directories = [t for t in FoamCase(self.path) if math.isfinite(t.time) and t.name in split.complete]
         self._time_dirs: dict[str, Path] = {t.name: t.path for t in directories}
         self.time_names: tuple[str, ...] = tuple(t.name for t in directories)
         self.times: tuple[float, ...] = tuple(t.time for t in directories)
@@ -270,6 +275,11 @@ class Case:
 
     def __repr__(self) -> str:
         return f"Case('{self.path}', {len(self.times)} times)"
+
+    @property
+    def incomplete_note(self) -> str | None:
+        """One line naming the incomplete times skipped, or None."""
+        return self._split.announcement(self.path)
 
     @property
     def name(self) -> str:

@@ -487,6 +487,9 @@ def write_report(analysis: CaseAnalysis, comparison: Comparison, options: Report
 def make_report(paths: Sequence[str | Path], options: ReportOptions = ReportOptions()) -> list[Path]:
     """Analyse all cases, then write each one's report; returns the report folders."""
     cases = [open_case(p) for p in paths]
+    for case in cases:
+        if case.incomplete_note:
+            print(case.incomplete_note)
     if options.terminal_velocities and len(options.terminal_velocities) not in (1, len(cases)):
         raise ValueError("give one terminal velocity for all cases or one per case")
     if options.labels and len(options.labels) != len(cases):

@@ -21,6 +21,7 @@ from .foamdicts import PERIODIC_BOX_BOUNDARY, write_dict, write_vol_field
 from .lagrangian import convert_to_coordinates, write_cloud
 from .mesh import PeriodicBox
 from .physics import terminal_velocity, uniform_suspension_slip
+from .writes import mark_complete
 
 #: Kinematic pressure p/rho [m2/s2]
 DIM_KINEMATIC_PRESSURE = (0, 2, -2, 0, 0, 0, 0)
@@ -248,6 +249,7 @@ def write_riser_case(case_dir: str | Path, params: RiserParameters) -> Path:
     write_cloud(case, "0", positions, box.cell_of(y, z), velocity, params.diameter,
                 params.particle_density, params.particles_per_parcel)
     convert_to_coordinates(case, "0")
+    mark_complete(case / "0")
 
     (case / "riserParameters.json").write_text(_json(params))
     return case
@@ -256,6 +258,8 @@ def write_riser_case(case_dir: str | Path, params: RiserParameters) -> Path:
 def _write_solver_controls(case: Path, params: RiserParameters) -> None:
     control = case / "system" / "controlDict"
     with FoamFile(control) as cd:
+        # A rerun continues from the latest complete write (issue 15), not from 0 over the results
+        cd["startFrom"] = "latestTime"
         cd["writeControl"] = "adjustableRunTime"
         cd["adjustTimeStep"] = True
         cd["maxCo"] = params.max_co

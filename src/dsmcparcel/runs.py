@@ -40,10 +40,11 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from foamlib import FoamCase, FoamFile
+from foamlib import FoamFile
 
 from .openfoam import PROJECT_DIR, foam_process
 from .riser import RiserParameters, write_riser_case
+from .writes import MARKER, SET_ASIDE_SUFFIX, processor_folders, split_times, time_names
 
 __all__ = [
     "RUN_RECORD",
@@ -146,11 +147,6 @@ def _write_record(case: Path, record: dict[str, Any]) -> None:
 # ----- complete and incomplete time directories ------------------------------------
 
 
-def _times(folder: Path) -> list[str]:
-    """The time directories of a case or processor folder, in time order (foamlib's listing)."""
-    return [t.name for t in FoamCase(folder) if math.isfinite(t.time)] if folder.is_dir() else []
-
-
 _COUNT = re.compile(rb"\n(\d+)\s*\n?\(")
 
 
@@ -184,7 +180,7 @@ def incomplete_reason(time_dir: Path, reference: set[str] | None = None) -> str 
         missing = sorted(reference - files)
         if missing:
             return f"{len(missing)} files missing ({', '.join(missing[:3])}{', ...' if len(missing) > 3 else ''})"
-    for name in sorted(files):
+    for name in sorted(files - {MARKER.as_posix()}):  # the marker is one line, not a dictionary
         if not _ends_with_divider(time_dir / name):
             return f"{name} ends before its end divider"
     cloud = [name for name in files if name.startswith("lagrangian/")]
@@ -200,10 +196,15 @@ def latest_complete_time(folder: Path, announce: Callable[[str], None] = print) 
 
     Incomplete later times are renamed ``<time>.incomplete`` and announced in
     one line each; the initial time is never judged (it is the template's).
+    A time is complete when it carries the solver's write marker
+    (dsmcparcel.writes; not needed in a folder whose times carry none, an
+    older solver's) and its files are whole: every file to its end divider,
+    the cloud's files all there and of one length, uniform/time.
     """
-    times = _times(folder)
+    times = time_names(folder)
     if len(times) < 2:
         return None
+    split = split_times([folder])
     # Until a complete write is seen, a write must hold at least what the
     # solver always writes: the initial cloud's files and the gas fields
     initial = folder / times[0]
@@ -211,7 +212,8 @@ def latest_complete_time(folder: Path, announce: Callable[[str], None] = print) 
                                   if p.is_file()} | set(REQUIRED_FIELDS) | {"uniform/time"}
     complete: list[str] = []
     for name in times[1:]:
-        reason = incomplete_reason(folder / name, reference)
+        cut = split.marked and name not in split.complete
+        reason = f"no {MARKER.as_posix()}" if cut else incomplete_reason(folder / name, reference)
         if reason is None:
             complete.append(name)
             reference = {str(p.relative_to(folder / name)) for p in (folder / name).rglob("*") if p.is_file()}
@@ -219,21 +221,22 @@ def latest_complete_time(folder: Path, announce: Callable[[str], None] = print) 
         if name != times[-1] and complete:
             # an earlier hole is left alone: only the latest writes can be cut short by a kill
             continue
-        target = folder / f"{name}.incomplete"
-        suffix = 1
-        while target.exists():
-            suffix += 1
-            target = folder / f"{name}.incomplete{suffix}"
-        (folder / name).rename(target)
-        announce(f"{folder / name}: incomplete write ({reason}); set aside as {target.name}")
+        _set_aside(folder / name, reason, announce)
     return complete[-1] if complete else None
 
 
+def _set_aside(time_dir: Path, reason: str, announce: Callable[[str], None]) -> None:
+    """Rename an incomplete time ``<time>.incomplete`` (never deleted), as the solver does."""
+    target = time_dir.with_name(time_dir.name + SET_ASIDE_SUFFIX)
+    suffix = 1
+    while target.exists():
+        suffix += 1
+        target = time_dir.with_name(f"{time_dir.name}{SET_ASIDE_SUFFIX}-{suffix}")
+    time_dir.rename(target)
+    announce(f"{time_dir}: incomplete write ({reason}); set aside as {target.name}")
+
+
 # ----- state, writing, running --------------------------------------------------------
-
-
-def _processors(case: Path) -> list[Path]:
-    return sorted((p for p in case.glob("processor*") if p.is_dir()), key=lambda p: int(p.name[9:] or 0))
 
 
 def run_state(case: Path, spec: RunSpec, announce: Callable[[str], None] = print, *,
@@ -257,7 +260,7 @@ def run_state(case: Path, spec: RunSpec, announce: Callable[[str], None] = print
     if not find_restart:
         return RunState("partial", ranks=ranks)
     if ranks > 1:
-        latest = [latest_complete_time(p, announce) for p in _processors(case)]
+        latest = [latest_complete_time(p, announce) for p in processor_folders(case)]
         restart = None if not latest or None in latest else min(latest, key=float)  # type: ignore[arg-type]
     else:
         restart = latest_complete_time(case, announce)

@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
+from . import series
 from .batchmeans import batch_mean, mean_of_batches, mser_start, steadiness
 from .clusters import ClusterOptions, analyse_snapshot
 from .physics import terminal_velocity
@@ -39,40 +40,19 @@ from .runs import SNAPSHOT_DIR, RunSpec, read_record
 #: for 60-75 tau_R from the uniform start in every run of the resolution study
 MIN_TRANSIENT_TAU_R = 75.0
 
-__all__ = ["RISER_COLUMNS", "FieldSnapshot", "StatisticsError", "analyse_finished_run", "read_riser_series",
+__all__ = ["FieldSnapshot", "StatisticsError", "analyse_finished_run", "read_riser_series",
            "read_snapshots", "run_statistics"]
-
-RISER_COLUMNS = ("time", "deltaT", "superficialVelocity", "dpdz", "gasMeanU", "particleMeanU", "slip",
-                 "normalisedVariance", "parcels", "deltaTLimit", "clippedCells")
-
 
 class StatisticsError(Exception):
     """A run whose outputs cannot be read; the message names the file."""
 
 
 def read_riser_series(case: Path) -> dict[str, np.ndarray]:
-    """riser.dat of every segment of a run, joined: a segment's steps after the next one's start are dropped
-    (the restart computed them again), so each step appears once."""
-    pieces = sorted((case / "postProcessing" / "dsmcParcelFoam").glob("*/riser.dat"),
-                    key=lambda p: float(p.parent.name))
-    if not pieces:
-        raise StatisticsError(f"{case}: no postProcessing/dsmcParcelFoam/*/riser.dat")
-    columns: dict[str, list[np.ndarray]] = {name: [] for name in RISER_COLUMNS}
-    limits: list[np.ndarray] = []
-    for k, path in enumerate(pieces):
-        rows = [line.split() for line in path.read_text().splitlines() if line and not line.startswith("#")]
-        rows = [r for r in rows if len(r) >= len(RISER_COLUMNS)]
-        if not rows:
-            continue
-        upto = float(pieces[k + 1].parent.name) if k + 1 < len(pieces) else math.inf
-        numbers = np.array([[float(v) for j, v in enumerate(r) if j != 9] for r in rows])
-        keep = numbers[:, 0] <= upto * (1 + 1e-12)
-        for j, name in enumerate(n for n in RISER_COLUMNS if n != "deltaTLimit"):
-            columns[name].append(numbers[keep, j])
-        limits.append(np.array([r[9] for r in rows])[keep])
-    series = {name: np.concatenate(v) for name, v in columns.items() if name != "deltaTLimit"}
-    series["deltaTLimit"] = np.concatenate(limits) if limits else np.empty(0, dtype=str)
-    return series
+    """riser.dat joined across restarts (dsmcparcel.series), or a StatisticsError."""
+    try:
+        return series.read_riser_series(case)
+    except series.SeriesError as error:
+        raise StatisticsError(str(error)) from error
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,7 @@ Description
 #include "maxCollisionFrequency.H"
 #include "staticReconstruct.H"
 #include "voidFractionClipping.H"
+#include "completeTimes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -47,7 +48,14 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+
+    // Crash-safe restarts (issue 15): latestTime is the latest complete write
+    completeTimes::requireUncollated();
+    completeTimes::setAsideIncomplete(args);
+
     #include "createTime.H"
+    #include "stopIfFinished.H"
+    completeTimes::checkStartTime(runTime);
     #include "createMesh.H"
     #include "createControl.H"
     #include "readGravitationalAcceleration.H"
@@ -128,7 +136,11 @@ int main(int argc, char *argv[])
             voidFraction.report();
         }
 
-        runTime.write();
+        if (runTime.write())
+        {
+            // Last, after every object of the time: the write is complete
+            completeTimes::markComplete(runTime);
+        }
 
         runTime.printExecutionTime(Info);
 
