@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFieldFile
 
+from dsmcparcel.balance import mixture_weight, momentum_residual
 from dsmcparcel.openfoam import PROJECT_DIR, foam_env
 
 
@@ -110,23 +111,10 @@ def read_riser(case: Path) -> np.ndarray:
         "time", "deltaT", "Us", "dpdz", "gas", "particle", "slip", "variance", "parcels"])
 
 
-def mixture_weight(params, g: float = 9.81) -> float:
-    """Weight per unit volume of the riser's gas-solid mixture [Pa/m]: what
-    the mean driving gradient carries (RiserParameters)."""
-    alpha = params.solid_fraction
-    return (params.gas_density * (1 - alpha) + params.particle_density * alpha) * g
-
-
 def momentum_balance(params, data: np.ndarray) -> tuple[np.ndarray, float]:
-    """Per step, the particles' rate of change of momentum and the driving
-    force minus the mixture's weight (the gas momentum is pinned by the
-    constant superficial velocity): (|rate - forces|/weight, rate max/weight)."""
-    volume = params.box.volume
-    weight = mixture_weight(params) * volume
-    particle_mass = params.particle_density * params.solid_fraction * volume
-    rate = particle_mass * np.diff(data["particle"]) / data["deltaT"][1:]
-    forces = -data["dpdz"][1:] * volume - weight
-    return np.abs(rate - forces) / weight, float(np.abs(rate).max() / weight)
+    """Per step, |particles' rate of change of momentum - (driving force - mixture weight)| / weight,
+    and the rate's max / weight (dsmcparcel.balance)."""
+    return momentum_residual(params, data["particle"], data["dpdz"], data["deltaT"])
 
 
 def run_riser(case: Path, params, timeout: float = 600):

@@ -38,7 +38,7 @@ from dsmcparcel.openfoam import PROJECT_DIR
 from dsmcparcel.runs import read_record
 from dsmcparcel.sweep import SweepError, run_matrix
 
-CELLS, PPC, RELAXATION_TIMES = 12, 4, 10
+CELLS, PPC, RELAXATION_TIMES = 12, 4, 20  # 20 tau_R: V clusters in at least two batches of each run
 TINY = ["--sizes", "d61um,d200um", "--fractions", "0.004", "--no-grid-variants", "--cells", str(CELLS),
         "--parcels-per-cell", str(PPC), "--relaxation-times", str(RELAXATION_TIMES), "--progress-interval", "600"]
 FIGURES = ("fig5_size_vs_solid_fraction.png", "fig6_size_vs_relaxation_distance.png",
@@ -114,7 +114,8 @@ def test_tiny_campaign_writes_every_stage(tiny_campaign):
         cell = spec.params.width / spec.params.ny
         assert dist["median_cells"] == pytest.approx(dist["median"] / cell, rel=1e-12)
         # every run as long as asked, its window within it
-        assert run["window"]["end"] == pytest.approx(spec.params.end_time)
+        # (the solver stops within half a step of endTime: Time::run)
+        assert run["window"]["end"] == pytest.approx(spec.params.end_time, abs=spec.params.max_delta_t)
         assert 0 <= run["window"]["start"] < run["window"]["end"]
         # each run's own file traces it: its spec, seed, commit and wall time
         own = json.loads((results / "runs" / f"{spec.name}.json").read_text())
@@ -142,7 +143,7 @@ def test_tiny_campaign_writes_every_stage(tiny_campaign):
         assert (results / figure).read_bytes()[:8] == PNG
         assert figure in readme
     assert all(name in readme for name in names)
-    report("tiny campaign (2 runs, 10 tau_R)", 0.0, wall, run_walls=walls, exponent=fit["exponent"])
+    report(f"tiny campaign (2 runs, {RELAXATION_TIMES} tau_R)", 0.0, wall, run_walls=walls, exponent=fit["exponent"])
 
 
 def test_second_invocation_reruns_nothing(tiny_campaign):

@@ -17,7 +17,7 @@ def small_riser(**overrides) -> RiserParameters:
     """A dilute 61.3 um suspension, 10x10 cells, no collisions or lift:
     a uniform state long enough for the particles to reach their slip."""
     settings = dict(
-        ny=10, nz=10, parcels=10000, width=0.025, height=0.03125,
+        ny=10, nz=10, parcels=6000, width=0.025, height=0.03125,
         solid_fraction=0.0005, end_time=0.15, write_interval=0.15, fluctuation_velocity=0.0,
         forces=("MorsiAlexanderDrag", "totalPressureGradient", "weight"),
         torque_model="none", collision_model="none",
@@ -142,7 +142,7 @@ def test_parcels_crossing_several_processor_faces_in_one_step(tmp_path):
     checks every step that each parcel it counts is in its list; the run
     writes mid-way (and reorders after it) and must give the serial
     driving gradient with every parcel reconstructed."""
-    params = small_riser(ny=4, nz=10, width=0.01, parcels=4000, fluctuation_velocity=3.0, delta_t=2e-3,
+    params = small_riser(ny=4, nz=10, width=0.01, parcels=2000, fluctuation_velocity=3.0, delta_t=2e-3,
                          end_time=0.02, write_interval=0.01)
     serial, parallel = tmp_path / "serial", tmp_path / "parallel"
     write_riser_case(serial, params)
@@ -233,7 +233,8 @@ def test_models_left_out_cost_nothing(tmp_path):
     }.items():
         base = dict(forces=("MorsiAlexanderDrag", "totalPressureGradient", "weight", "MagnusLift", "SaffmanLift"),
                     torque_model="viscousTorque", collision_model="modifiedNanbu",
-                    fluctuation_velocity=0.02, parcels=40000, end_time=0.02, write_interval=0.02)
+                    fluctuation_velocity=0.02, parcels=40000, end_time=0.02, write_interval=0.02,
+                    solid_fraction=0.004)  # 1.6 particles a parcel (a parcel below one is refused)
         base.update(overrides)
         case = tmp_path / name
         write_riser_case(case, small_riser(**base))

@@ -82,7 +82,8 @@ def assert_same_series(a: dict[str, np.ndarray], b: dict[str, np.ndarray]) -> fl
     """Every step once in both, at the same times; dpdz and slip to the restart's round-off."""
     assert len(a["time"]) == len(b["time"])
     assert np.all(np.diff(b["time"]) > 0), "a step appears twice or out of order"
-    np.testing.assert_allclose(b["time"], a["time"], rtol=1e-12)
+    # riser.dat prints 12 digits: a restart's round-off can flip the last one (1e-11 relative at 0.09)
+    np.testing.assert_allclose(b["time"], a["time"], rtol=1e-11)
     worst = 0.0
     for name in ("dpdz", "slip", "particleMeanU"):
         np.testing.assert_allclose(b[name], a[name], rtol=RESTART_RTOL, atol=1e-14, err_msg=name)

@@ -4,9 +4,32 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
+import os
+import sys
 from pathlib import Path
 
-from .riser import PRESETS, RiserParameters, write_riser_case
+from .riser import MAX_DIAMETER_PER_CELL, PRESETS, RiserParameters, write_riser_case
+
+#: Fewer parcels per cell than this are warned about, with the Poisson error they leave
+MIN_PARCELS_PER_CELL = 1.0
+
+#: Resident memory of dsmcParcelFoam, measured on the riser (issue 16): about 90 MiB with 100
+#: cells and 1,000 parcels, 280 MiB with 1,600 cells and 640,000 parcels, 380 MiB with 25,600
+#: cells and 640,000 parcels; so about 4.2 kB a cell and 0.3 kB a parcel, rounded up
+BASE_BYTES = 100e6
+BYTES_PER_CELL = 4.5e3
+BYTES_PER_PARCEL = 0.35e3
+
+
+def memory_estimate(params: RiserParameters) -> float:
+    """Bytes the solver will hold for ``params`` (see BYTES_PER_CELL)."""
+    return BASE_BYTES + BYTES_PER_CELL * params.ny * params.nz + BYTES_PER_PARCEL * params.parcels
+
+
+def machine_memory() -> float:
+    """This machine's memory in bytes."""
+    return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
 
 #: Command-line options for the RiserParameters fields (name -> help)
 _OPTIONS = {
@@ -40,14 +63,19 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         description="Write a complete dsmcParcelFoam case (mesh, dictionaries, gas fields, "
         "initial parcels) for seed 000's doubly periodic riser. Presets: "
         + ", ".join(PRESETS),
+        epilog=f"Limits (issue 16). Refused: a particle diameter above {MAX_DIAMETER_PER_CELL} of the cell size "
+        "(the point-particle void fraction of Eq. 16 puts each particle into one cell); a parcel that stands "
+        "for fewer than one particle; a case whose memory estimate (0.1 GB + 4.5 kB a cell + 0.35 kB a parcel, "
+        "measured) exceeds this machine's, unless --force. Warned: fewer than "
+        f"{MIN_PARCELS_PER_CELL:g} parcel per cell, with the Poisson error of a cell's solid fraction it leaves.",
     )
     parser.add_argument("preset", choices=sorted(PRESETS), help="starting parameters")
     parser.add_argument("case_dir", type=Path,
                         help="folder to write the case into: new or empty (see --force)")
     parser.add_argument("--force", action="store_true",
-                        help="write into a folder that is not empty: the case's dictionaries, mesh and "
+                        help="write into a folder that holds a case: the case's dictionaries, mesh and "
                         "initial time 0 are rewritten; other time folders, processor* and postProcessing "
-                        "are left as they are and named")
+                        "are left as they are and named. Also writes a case larger than this machine's memory")
     types = {f.name: f.type for f in dataclasses.fields(RiserParameters)}
     for name, text in _OPTIONS.items():
         kind = int if "int" in str(types[name]) else (str if "str" in str(types[name]) else float)
@@ -61,6 +89,18 @@ def run(args: argparse.Namespace) -> int:
         params = dataclasses.replace(PRESETS[args.preset], **changes)
     except ValueError as error:
         raise SystemExit(f"dsmcparcel case: {error}")
+    need = memory_estimate(params)
+    have = machine_memory()
+    if need > have and not args.force:
+        raise SystemExit(
+            f"dsmcparcel case: the case would need about {need / 2**30:.3g} GiB ({params.ny * params.nz} cells, "
+            f"{params.parcels} parcels), more than this machine's {have / 2**30:.3g} GiB; use fewer cells "
+            "or parcels, or --force")
+    per_cell = params.parcels / (params.ny * params.nz)
+    if per_cell < MIN_PARCELS_PER_CELL:
+        print(f"dsmcparcel case: warning: {per_cell:.3g} parcels per cell; a cell's solid fraction then carries "
+              f"a Poisson error of about 1/sqrt({per_cell:.3g}) = {100 / math.sqrt(per_cell):.0f} % of its mean",
+              file=sys.stderr)
     target: Path = args.case_dir
     if target.exists() and not target.is_dir():
         raise SystemExit(f"dsmcparcel case: {target} is a file, not a folder")

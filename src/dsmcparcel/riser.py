@@ -32,6 +32,12 @@ ARRANGEMENTS = ("random", "regular")
 SEED_FORCES = ("MorsiAlexanderDrag", "totalPressureGradient", "weight", "MagnusLift", "SaffmanLift")
 
 
+#: Largest particle diameter over the cell size: the void fraction of Eq. 16 puts each particle
+#: into the cell that holds its centre; at d = cell/2 one particle already fills 6.5 % of a
+#: cubic cell, and larger ones straddle cells the model does not spread them over
+MAX_DIAMETER_PER_CELL = 0.5
+
+
 @dataclass
 class RiserParameters:
     """Physical and numerical parameters of one riser case (SI units)."""
@@ -95,6 +101,17 @@ class RiserParameters:
                              f"not {self.arrangement!r}")
         if self.write_interval > self.end_time:
             raise ValueError("RiserParameters: write_interval is longer than end_time: nothing would be written")
+        # The model's validity (issue 16)
+        cell = min(self.width / self.ny, self.height / self.nz)
+        if self.diameter > MAX_DIAMETER_PER_CELL * cell:
+            raise ValueError(
+                f"RiserParameters: diameter {self.diameter:g} m is not well below the cell size {cell:g} m "
+                f"(d/cell {self.diameter / cell:.3g} > {MAX_DIAMETER_PER_CELL}): the point-particle model spreads "
+                "each particle over the cell it is in (Eq. 16); use fewer cells or smaller particles")
+        if self.particles_per_parcel < 1:
+            raise ValueError(
+                f"RiserParameters: a parcel would stand for {self.particles_per_parcel:.3g} particles, fewer than "
+                "one (Eq. 16's alpha); use fewer parcels, a larger box or a higher solid fraction")
 
     @property
     def box(self) -> PeriodicBox:

@@ -1,43 +1,6 @@
-// Stop before any output on a case that cannot run (Bad input, issue 5)
+// Stop before any output on a case that cannot run (Bad input, issue 5);
+// the mesh's periodicity is checked before the fields (checkPeriodicMesh.H)
 {
-    // A doubly periodic box: a cyclic pair across every solution direction
-    const Vector<label>& solutionD = mesh.solutionD();
-    Vector<label> periodicD(-1, -1, -1);
-    for (const polyPatch& pp : mesh.boundaryMesh())
-    {
-        if (isA<cyclicPolyPatch>(pp) && returnReduce(pp.size(), sumOp<label>()) > 0)
-        {
-            const vector n =
-                cmptMag(refCast<const cyclicPolyPatch>(pp).faceNormals()[0]);
-            for (direction d = 0; d < vector::nComponents; ++d)
-            {
-                if (n[d] > 0.99) periodicD[d] = 1;
-            }
-        }
-        else if (isA<processorCyclicPolyPatch>(pp) && pp.size())
-        {
-            const vector n = cmptMag(pp.faceNormals()[0]);
-            for (direction d = 0; d < vector::nComponents; ++d)
-            {
-                if (n[d] > 0.99) periodicD[d] = 1;
-            }
-        }
-    }
-    reduce(periodicD, maxOp<Vector<label>>());
-
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        if (solutionD[d] == 1 && periodicD[d] != 1)
-        {
-            FatalErrorInFunction
-                << "The mesh must be periodic in every solution direction: "
-                << "no cyclic patch pair across direction " << label(d)
-                << " (constant/polyMesh/boundary). dsmcParcelFoam solves "
-                << "the doubly periodic riser of seed 000 (Fig. 1)."
-                << exit(FatalError);
-        }
-    }
-
     // Mean solid fraction below random close packing
     const scalar meanSolidFraction =
         gSum(cloud.theta()().primitiveField()*mesh.V().field())

@@ -25,13 +25,59 @@ vector parcelMomentum(Zero);
 
         vectorField dUp(mesh.nCells(), Zero);
         vector momentumGiven(Zero);
+
+        // A cell whose parcels all left it during the step (UCoeff from
+        // their first sub-steps, no mass at the end) hands its momentum to
+        // the parcels of its face neighbours, shared by mass, or where they
+        // are empty too, to all parcels.  Dropping it lost momentum in
+        // proportion to the empty cells: 3e-3 of the weight in a step at 10
+        // parcels per cell, several weights in stiff coupling (issue 16).
+        const labelListList& cellCells = mesh.cellCells();
+        vector unplaced(Zero);
         forAll(dUp, celli)
         {
+            const vector momentum = UCoeff[celli]*dUc[celli];
             if (cellMass[celli] > 0)
             {
-                dUp[celli] = (UCoeff[celli]/cellMass[celli])*dUc[celli];
-                momentumGiven += cellMass[celli]*dUp[celli];
+                dUp[celli] += momentum/cellMass[celli];
             }
+            else if (UCoeff[celli] > 0)
+            {
+                scalar neighbourMass = 0;
+                for (const label nbr : cellCells[celli])
+                {
+                    neighbourMass += cellMass[nbr];
+                }
+                if (neighbourMass > 0)
+                {
+                    for (const label nbr : cellCells[celli])
+                    {
+                        if (cellMass[nbr] > 0)
+                        {
+                            dUp[nbr] += momentum/neighbourMass;
+                        }
+                    }
+                }
+                else
+                {
+                    unplaced += momentum;
+                }
+            }
+        }
+        reduce(unplaced, sumOp<vector>());
+        if (magSqr(unplaced) > 0 && parcelMass > 0)
+        {
+            forAll(dUp, celli)
+            {
+                if (cellMass[celli] > 0)
+                {
+                    dUp[celli] += unplaced/parcelMass;
+                }
+            }
+        }
+        forAll(dUp, celli)
+        {
+            momentumGiven += cellMass[celli]*dUp[celli];
         }
         parcelMomentum += returnReduce(momentumGiven, sumOp<vector>());
 

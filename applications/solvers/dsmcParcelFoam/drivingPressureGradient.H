@@ -20,6 +20,7 @@
     );
 
     drivingGradient += dG;
+    drivingCorrection = mag(dG.value());
 
     Uc -= (rAUc*dG)*flowDirection;
     Uc.correctBoundaryConditions();

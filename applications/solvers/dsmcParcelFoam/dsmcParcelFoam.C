@@ -57,13 +57,17 @@ int main(int argc, char *argv[])
     #include "stopIfFinished.H"
     completeTimes::checkStartTime(runTime);
     #include "createMesh.H"
+    #include "checkPeriodicMesh.H"
     #include "createControl.H"
     #include "readGravitationalAcceleration.H"
     #include "readTimeStepControls.H"
     #include "createFields.H"
+    #include "readCouplingLimits.H"
     #include "checkCase.H"
 
     word deltaTLimit("fixed");
+    scalar drivingCorrection = GREAT;   // |dG| of the last corrector
+    label extraCorrectors = 0;          // beyond nCorrectors, over the run
     autoPtr<OFstream> riserFile;
     clockTime wallClock;
     scalar cloudTime = 0;
@@ -119,6 +123,21 @@ int main(int argc, char *argv[])
                 {
                     #include "pEqn.H"
                 }
+
+                // Further correctors until the driving gradient settles
+                // (readTimeStepControls.H: drivingGradientTolerance)
+                for
+                (
+                    label extra = 0;
+                    extra < maxExtraCorrectors
+                 && drivingGradientTolerance > 0
+                 && drivingCorrection > drivingGradientTolerance*weightGradient;
+                    ++extra
+                )
+                {
+                    #include "pEqn.H"
+                    ++extraCorrectors;
+                }
             }
         }
 
@@ -129,6 +148,8 @@ int main(int argc, char *argv[])
         addProfiling(statsProf, "dsmcParcelFoam::riserStatistics");
         #include "writeRiserStatistics.H"
         endProfiling(statsProf);
+
+        #include "checkDivergence.H"
 
         if (runTime.writeTime())
         {
@@ -149,6 +170,12 @@ int main(int argc, char *argv[])
             << cloudTime << " s" << nl << endl;
     }
 
+    if (extraCorrectors)
+    {
+        Info<< "dsmcParcelFoam: " << extraCorrectors << " pressure correctors"
+            << " beyond nCorrectors settled the driving gradient to "
+            << "drivingGradientTolerance " << drivingGradientTolerance << nl;
+    }
     Info<< "dsmcParcelFoam: wall time " << wallClock.elapsedTime()
         << " s, of which cloud " << cloudTime << " s" << nl
         << "End\n" << endl;

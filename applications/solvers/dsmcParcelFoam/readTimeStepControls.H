@@ -9,6 +9,17 @@
 //                               analytical integration is exact for any
 //                               step; set it for the Euler scheme
 //   maxDeltaT                   upper bound
+// and the pressure-velocity coupling's convergence:
+//   drivingGradientTolerance    further PISO correctors (beyond
+//                               fvSolution's nCorrectors, at most
+//                               maxExtraCorrectors) until the driving
+//                               gradient's last correction is below this
+//                               fraction of the mixture's weight
+//                               (readCouplingLimits.H): unsettled, the momentum the
+//                               phases exchange and the driving force do not
+//                               balance (0.12 of the weight at 50 m/s with 3
+//                               correctors, 2.4e-3 with 1e-5 and 1.3e-4
+//                               with 1e-6, the default, issue 16); 0 = off
 const dictionary& controlDict = runTime.controlDict();
 const bool adjustTimeStep = controlDict.getOrDefault("adjustTimeStep", false);
 const scalar maxCo = controlDict.getOrDefault<scalar>("maxCo", 0.5);
@@ -23,4 +34,31 @@ if (maxCo <= 0 || maxCollisionProbability <= 0 || maxCollisionProbability > 1)
     FatalIOErrorInFunction(controlDict)
         << "maxCo must be positive and maxCollisionProbability in (0, 1]"
         << exit(FatalIOError);
+}
+
+// A step that is not positive and finite would run time backwards or stand
+// still (Time::operator++ stops on a floating point exception otherwise)
+if (!(runTime.deltaTValue() > 0 && runTime.deltaTValue() < GREAT))
+{
+    FatalIOErrorInFunction(controlDict)
+        << "deltaT must be positive, not " << runTime.deltaTValue()
+        << exit(FatalIOError);
+}
+if (!(maxDeltaT > 0) || maxDeltaTByRelaxationTime < 0)
+{
+    FatalIOErrorInFunction(controlDict)
+        << "maxDeltaT must be positive (not " << maxDeltaT << ") and "
+        << "maxDeltaTByRelaxationTime non-negative (not "
+        << maxDeltaTByRelaxationTime << ")" << exit(FatalIOError);
+}
+
+const scalar drivingGradientTolerance =
+    controlDict.getOrDefault<scalar>("drivingGradientTolerance", 1e-6);
+const label maxExtraCorrectors =
+    controlDict.getOrDefault<label>("maxExtraCorrectors", 20);
+if (drivingGradientTolerance < 0 || maxExtraCorrectors < 0)
+{
+    FatalIOErrorInFunction(controlDict)
+        << "drivingGradientTolerance and maxExtraCorrectors must be "
+        << "non-negative" << exit(FatalIOError);
 }

@@ -1,12 +1,27 @@
+// Gas Courant number of the coming step at the present step size
+const scalar Co =
+    0.5*gMax(fvc::surfaceSum(mag(phic))().primitiveField()/mesh.V().field())
+   *runTime.deltaTValue();
+
+// A fixed step above the gas Courant limit of 1: PISO for the inviscid
+// gas is neither bounded nor accurate there (a fixed step of 0.05 s at
+// 50 m/s on 2.5 mm cells, Co = 1000, ended in a floating point exception,
+// issue 16).  Stop with the numbers instead.
+if (!adjustTimeStep && Co > 1)
+{
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "the fixed deltaT " << runTime.deltaTValue() << " s gives a gas "
+        << "Courant number of " << Co << " at time " << runTime.timeName()
+        << ", above 1: use adjustTimeStep yes (bounded by maxCo, here "
+        << maxCo << ") or deltaT below " << runTime.deltaTValue()/Co << " s"
+        << exit(FatalIOError);
+}
+
 // Adaptive time step: the smallest of the limits read in
 // readTimeStepControls.H, growing by at most 20% a step
 if (adjustTimeStep)
 {
     const scalar dt0 = runTime.deltaTValue();
-
-    const scalar Co =
-        0.5*gMax(fvc::surfaceSum(mag(phic))().primitiveField()/mesh.V().field())
-       *dt0;
 
     word binding("maxDeltaT");
     scalar dt = maxDeltaT;

@@ -134,7 +134,17 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
     const vector deltaUcp = deltaU - deltaUncp;
 
     dUTrans -= massEff*deltaUcp;
-    Spu = dt*Sp;
+
+    // The implicit coefficient the gas takes (cloud.SU): the parcel's
+    // momentum response to a change of the gas velocity over the step,
+    // massEff*d(deltaU)/d(Uc) = Sp*dtEff, from the same integration scheme
+    // (analytical: (1 - exp(-dt/tau))/(1/tau)).  OpenFOAM's dt*Sp is its
+    // limit for dt << tau; in stiff steps it grows as dt/tau without bound,
+    // and the drag-momentum correction of the parcels (dUp = UCoeff/m dUc,
+    // conserveDragMomentum.H) then carried them dt/tau times past the gas
+    // change and back: dp/dz flipped sign from step to step for 1 um
+    // particles at mass loading 15 (issue 16).  Sp*dtEff is at most massEff.
+    Spu = Sp*cloud.UIntegrator().dtEff(dt, Sp/massEff);
 
     // The gas has no out-of-plane motion: only the in-plane reaction is
     // given to it.  The parcel keeps all three components (Sec. 2.1.1).

@@ -1,0 +1,35 @@
+// Limits of the coupling (issue 16).
+//
+// A coupling that diverges stops the run with a message, never
+// NaN or runaway values in a written field.  The limit on the largest gas
+// velocity in any cell, system/controlDict maxGasVelocity [m/s], defaults
+// to 100 times the superficial velocity: clusters raise the local gas
+// velocity a few times above it, a diverging explicit coupling or an
+// oversize fixed step by orders of magnitude within a few steps.
+const scalar maxGasVelocity
+(
+    runTime.controlDict().getOrDefault<scalar>
+    (
+        "maxGasVelocity",
+        100*superficialVelocity
+    )
+);
+if (!(maxGasVelocity > superficialVelocity))
+{
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "maxGasVelocity " << maxGasVelocity << " m/s must exceed the "
+        << "superficial velocity " << superficialVelocity << " m/s"
+        << exit(FatalIOError);
+}
+
+// The driving gradient that carries the mixture's weight, per unit gas
+// density [m/s2]: the scale of drivingGradientTolerance
+// (readTimeStepControls.H), so that the phases' momentum balances to that
+// fraction of the weight whatever force accelerates them
+const scalar weightGradient =
+    mag(g.value())
+   *(
+        1
+      + cloud.sums().mass/(rhoGas.value()*gSum(mesh.V().field()))
+      - gSum(alphap.primitiveField()*mesh.V().field())/gSum(mesh.V().field())
+    );
