@@ -16,7 +16,8 @@ from scipy.spatial import cKDTree
 from dsmcparcel.io import Case
 from dsmcparcel.physics import terminal_velocity, uniform_suspension_slip
 from dsmcparcel.report import analyse_case
-from dsmcparcel.riser import PRESETS, staggered_lattice, write_riser_case
+from dsmcparcel.initcloud import staggered_lattice
+from dsmcparcel.riser import PRESETS, write_riser_case
 from conftest import mixture_weight, momentum_balance, read_lagrangian, read_riser, report, run_foam, run_riser
 
 G = 9.81

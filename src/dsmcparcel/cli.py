@@ -87,8 +87,43 @@ def run_report(args: argparse.Namespace) -> int:
     return 0
 
 
+# ----- dsmcparcel init-cloud ------------------------------------------------------
+
+
+def add_init_cloud_parser(subparsers: argparse._SubParsersAction) -> None:
+    from .initcloud import DICTIONARY
+
+    parser = subparsers.add_parser(
+        "init-cloud",
+        help="write the initial parcels of a case from its constant/initialCloudProperties",
+        description=f"Write the initial parcels into CASE/0/lagrangian/cloud from CASE/{DICTIONARY} "
+        "(solidFraction, parcels, diameter, arrangement, meanVelocity, fluctuationVelocity, seed), the box "
+        "of system/blockMeshDict and the density of constant/cloudProperties. The same dictionary gives "
+        "the same parcels. A missing or impossible entry is named, and nothing is written.",
+    )
+    parser.add_argument("case", help="the case folder (blockMeshDict and cloudProperties written)")
+    parser.set_defaults(run=run_init_cloud)
+
+
+def run_init_cloud(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from .initcloud import InitialCloudError, read_initial_cloud, write_initial_cloud
+
+    try:
+        cloud = write_initial_cloud(Path(args.case))
+        spec = read_initial_cloud(Path(args.case))
+    except InitialCloudError as error:
+        print(f"dsmcparcel init-cloud: {error}", file=sys.stderr)
+        return 1
+    print(f"dsmcparcel init-cloud: wrote {spec.parcels} parcels ({spec.arrangement}, seed {spec.seed}) into {cloud}")
+    return 0
+
+
 #: Each entry adds its subcommand's parser (and sets ``run`` on it)
-COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [case_command.add_parser, add_report_parser]
+COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [
+    case_command.add_parser, add_report_parser, add_init_cloud_parser,
+]
 
 
 def build_parser() -> argparse.ArgumentParser:

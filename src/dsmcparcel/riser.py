@@ -18,10 +18,9 @@ from foamlib import FoamFile
 
 from .cloudcase import DIM_VELOCITY, CloudSettings, write_gravity, write_system
 from .foamdicts import PERIODIC_BOX_BOUNDARY, write_dict, write_vol_field
-from .lagrangian import convert_to_coordinates, write_cloud
+from .initcloud import InitialCloud, write_initial_cloud, write_initial_cloud_dict
 from .mesh import PeriodicBox
 from .physics import terminal_velocity, uniform_suspension_slip
-from .writes import mark_complete
 
 #: Kinematic pressure p/rho [m2/s2]
 DIM_KINEMATIC_PRESSURE = (0, 2, -2, 0, 0, 0, 0)
@@ -190,31 +189,6 @@ PRESETS["suspension389-regular"] = _suspension389("regular")
 PRESETS["suspension389-random"] = _suspension389("random")
 
 
-def staggered_lattice(n: int, width: float, height: float) -> tuple[np.ndarray, np.ndarray]:
-    """``n`` points (y, z) in rows across a periodic ``width`` x ``height``.
-
-    Rows are equally spaced in z, their points equally spaced in y, and
-    every other row is shifted by half a spacing: a hexagonal packing where
-    the row count allows it (rows about sqrt(2/sqrt(3) n H/W), rounded to an
-    even number so that the shift repeats across the z period).  When n is
-    not a multiple of the rows, n mod rows rows, spread evenly, hold one
-    point more.  Points sit a quarter spacing off the row's grid lines, so
-    a lattice commensurate with the cells puts the same count in each cell.
-    """
-    if n < 1:
-        raise ValueError(f"staggered_lattice: n must be at least 1, not {n}")
-    rows = round(np.sqrt(2 / np.sqrt(3) * n * height / width))
-    rows = min(n, max(1, rows + rows % 2)) if n > 1 else 1
-    base, extra = divmod(n, rows)
-    ys, zs = [], []
-    for i in range(rows):
-        count = base + ((i + 1) * extra // rows - i * extra // rows)
-        spacing = width / count
-        ys.append((np.arange(count) + 0.25 + 0.5 * (i % 2)) * spacing)
-        zs.append(np.full(count, (i + 0.5) * height / rows))
-    return np.concatenate(ys), np.concatenate(zs)
-
-
 def write_riser_case(case_dir: str | Path, params: RiserParameters) -> Path:
     """Write a complete dsmcParcelFoam case for ``params``."""
     case = Path(case_dir)
@@ -251,22 +225,15 @@ def write_riser_case(case_dir: str | Path, params: RiserParameters) -> Path:
     write_vol_field(case / "0" / "U", gas_velocity, DIM_VELOCITY, PERIODIC_BOX_BOUNDARY)
     write_vol_field(case / "0" / "p", 0.0, DIM_KINEMATIC_PRESSURE, PERIODIC_BOX_BOUNDARY)
 
-    rng = np.random.default_rng(params.seed)
-    n = params.parcels
-    if params.arrangement == "regular":
-        y, z = staggered_lattice(n, box.width, box.height)
-    else:
-        y = rng.uniform(0, box.width, n)
-        z = rng.uniform(0, box.height, n)
-    positions = np.column_stack([np.full(n, 0.5 * box.dx), y, z])
+    # The initial parcels: constant/initialCloudProperties, read back by the initialiser
+    # (dsmcparcel.initcloud; `dsmcparcel init-cloud CASE` does the same)
     fluctuation = (params.fluctuation_velocity if params.fluctuation_velocity is not None
                    else 0.1 * params.terminal_velocity)
-    velocity = rng.normal(0.0, fluctuation, (n, 3))
-    velocity[:, 2] += params.mean_particle_velocity
-    write_cloud(case, "0", positions, box.cell_of(y, z), velocity, params.diameter,
-                params.particle_density, params.particles_per_parcel)
-    convert_to_coordinates(case, "0")
-    mark_complete(case / "0")
+    write_initial_cloud_dict(case, InitialCloud(
+        solid_fraction=params.solid_fraction, parcels=params.parcels, diameter=params.diameter,
+        arrangement=params.arrangement, mean_velocity=(0.0, 0.0, params.mean_particle_velocity),
+        fluctuation_velocity=fluctuation, seed=params.seed))
+    write_initial_cloud(case)
 
     (case / "riserParameters.json").write_text(_json(params))
     return case
