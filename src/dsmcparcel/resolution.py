@@ -34,10 +34,12 @@ AXES: dict[str, float] = {
     "box": 1,
 }
 
-#: The values each axis takes by default
+#: The values each axis takes by default.  No 160 cells: the box is one cell thick, so at
+#: 25 parcels per cell a parcel would stand for 0.4 particles there, which the case writer
+#: refuses (dsmcparcel.riser, issue 16)
 DEFAULT_VALUES: dict[str, tuple[float, ...]] = {
     "parcels_per_cell": (6, 12, 25, 50, 100, 200, 400),
-    "cells": (20, 40, 80, 160),
+    "cells": (20, 40, 80),
     "max_collision_probability": (0.1, 0.2, 0.4, 0.8),
     "seed": (1, 2, 3, 4),
     "box": (1, 2),
