@@ -39,7 +39,8 @@ from dsmcparcel.runs import read_record
 from dsmcparcel.sweep import SweepError, run_matrix
 
 CELLS, PPC, RELAXATION_TIMES = 12, 4, 20  # 20 tau_R: V clusters in at least two batches of each run
-TINY = ["--sizes", "d61um,d200um", "--fractions", "0.004", "--no-grid-variants", "--cells", str(CELLS),
+TINY = ["--sizes", "d61um,d200um", "--fractions", "0.004", "--no-grid-variants", "--no-box-variants",
+        "--cells", str(CELLS),
         "--parcels-per-cell", str(PPC), "--relaxation-times", str(RELAXATION_TIMES), "--progress-interval", "600"]
 FIGURES = ("fig5_size_vs_solid_fraction.png", "fig6_size_vs_relaxation_distance.png",
            "fig3_V_inverse_V_velocities.png", "slip_vs_clustering_degree.png")
@@ -83,7 +84,7 @@ def tiny_campaign(tmp_path_factory):
     with reference_grid(CELLS):
         code, out, err = call([*TINY, "--runs", str(runs), "--results", str(results)])
     assert code == 0, err
-    specs, what = campaign_specs(["d61um", "d200um"], {"d61um": [0.004], "d200um": [0.004]}, {},
+    specs, what = campaign_specs(["d61um", "d200um"], {"d61um": [0.004], "d200um": [0.004]}, {}, {},
                                  relaxation_times=RELAXATION_TIMES, parcels_per_cell=PPC, cells=CELLS)
     return runs, results, specs, what, out, time.perf_counter() - start
 
@@ -158,7 +159,7 @@ def test_second_invocation_reruns_nothing(tiny_campaign):
 
 def test_grid_variant_is_run_and_analysed(tiny_campaign, tmp_path):
     runs, _, _, _, _, _ = tiny_campaign
-    specs, what = campaign_specs(["d61um"], {"d61um": [0.004]}, {"d61um": (0.004, (4,))},
+    specs, what = campaign_specs(["d61um"], {"d61um": [0.004]}, {"d61um": (0.004, (4,))}, {},
                                  relaxation_times=RELAXATION_TIMES, parcels_per_cell=PPC, cells=CELLS)
     assert sorted(s.name for s in specs) == ["d61um-alpha0.004-cells12", "d61um-alpha0.004-cells4"]
     reference = runs / "d61um-alpha0.004-cells12"
@@ -182,6 +183,33 @@ def test_grid_variant_is_run_and_analysed(tiny_campaign, tmp_path):
     assert json.loads((results / "record.json").read_text())["runs_finished"] == sorted(what)
 
 
+def test_box_variant_is_run_and_set_beside_its_reference_box(tiny_campaign, tmp_path):
+    """The box twice as wide and high at the same cell size and parcels per cell: its own run,
+    kept out of the fits and the grid variants, compared statistic by statistic with the run
+    in the size's own box."""
+    runs, _, _, _, _, _ = tiny_campaign
+    specs, what = campaign_specs(["d61um"], {"d61um": [0.004]}, {}, {"d61um": (0.004, 2)},
+                                 relaxation_times=RELAXATION_TIMES, parcels_per_cell=PPC, cells=CELLS)
+    names = sorted(s.name for s in specs)
+    assert names == ["d61um-alpha0.004-cells12", f"d61um-alpha0.004-cells{2 * CELLS}-box2"]
+    box, own = (next(s.params for s in specs if s.name == n) for n in (names[1], names[0]))
+    assert (box.width, box.height) == pytest.approx((2 * own.width, 2 * own.height))
+    assert box.width / box.ny == pytest.approx(own.width / own.ny) and box.parcels == 4 * own.parcels
+    assert what[names[1]].is_box_variant and not what[names[1]].is_variant
+    results = tmp_path / "results"
+    run_matrix(STUDY, specs, results, runs, say=lambda _: None)
+    with reference_grid(CELLS):
+        document = write_results(specs, what, runs, results, say=lambda _: None)
+    comparison = document["box_variants"][names[1]]
+    assert comparison["reference_run"] == names[0] and comparison["box"] == 2
+    for key, row in comparison["statistics"].items():
+        assert row["box_variant"] == document["runs"][names[1]]["statistics"][key]["value"]
+        assert row["reference_box"] == document["runs"][names[0]]["statistics"][key]["value"]
+    # kept out of the fits: one reference-grid run, so no fit
+    assert document["power_laws"]["reference grid, every run"] is None
+    assert "## Box variants" in (results / "README.md").read_text()
+
+
 def test_results_of_a_campaign_on_other_cells(tiny_campaign, tmp_path):
     """--cells sets the grid of every run of the matrix; its results must treat that grid as
     the campaign's reference grid (fits, Fig. 6) rather than campaign.REFERENCE_CELLS."""
@@ -193,7 +221,7 @@ def test_results_of_a_campaign_on_other_cells(tiny_campaign, tmp_path):
 def test_results_before_any_run_has_finished(tmp_path):
     """--analyse while nothing has finished yet: every run missing, the figures empty."""
     runs, results = tmp_path / "runs", tmp_path / "results"
-    code, _, err = call(["--sizes", "d61um", "--fractions", "0.004", "--no-grid-variants", "--analyse",
+    code, _, err = call(["--sizes", "d61um", "--fractions", "0.004", "--no-grid-variants", "--no-box-variants", "--analyse",
                          "--runs", str(runs), "--results", str(results)])
     assert code == 0, err
     document = json.loads((results / "record.json").read_text())
@@ -204,7 +232,7 @@ def test_runs_shorter_than_the_restart_interval(tmp_path):
     """A campaign of 4 tau_R (restarts are written every 10 tau_R): either run with a write at the
     end or refused with a SweepError (one line, exit code 2), never a traceback."""
     try:
-        specs, _ = campaign_specs(["d61um"], {"d61um": [0.004]}, {}, relaxation_times=4, parcels_per_cell=PPC,
+        specs, _ = campaign_specs(["d61um"], {"d61um": [0.004]}, {}, {}, relaxation_times=4, parcels_per_cell=PPC,
                                   cells=8)
     except SweepError:
         return

@@ -12,7 +12,10 @@ tau_R/2 and writes a restart every 10 tau_R.
 
 The grid variants break the coupling between the cell size and sqrt(l_R)
 that the scaled boxes impose: for two sizes the same box at half and at
-twice the cells (20 x 20 and 80 x 80), at the same parcels per cell.
+twice the cells (20 x 20 and 80 x 80), at the same parcels per cell.  The
+box variants ask whether the answer follows the box (the resolution study
+found Fig. 2's box clusters more than its half): for the same two sizes a
+box twice as wide and high at the same cell size and parcels per cell.
 """
 
 from __future__ import annotations
@@ -43,6 +46,9 @@ EXTRA_FRACTIONS: dict[str, tuple[float, ...]] = {"d61um": (0.02,)}
 #: Sizes and the fraction at which the grid variants run, and their cells
 GRID_VARIANTS: dict[str, tuple[float, tuple[int, ...]]] = {"d61um": (0.004, (20, 80)), "d200um": (0.004, (20, 80))}
 
+#: Sizes and the fraction at which the box variants run, and the box's factor (each way)
+BOX_VARIANTS: dict[str, tuple[float, int]] = {"d61um": (0.004, 2), "d200um": (0.004, 2)}
+
 REFERENCE_BOX = (0.1, 0.125)  # m, 61.3 um: half of Fig. 2's box each way
 REFERENCE_CELLS = 40
 PARCELS_PER_CELL = 12
@@ -56,14 +62,20 @@ class CampaignRun:
     solid_fraction: float
     cells: int = REFERENCE_CELLS
     reference: int = REFERENCE_CELLS  # the campaign's main grid
+    box: int = 1  # the box's factor each way over the size's scaled box (same cell size)
 
     @property
     def is_variant(self) -> bool:
-        return self.cells != self.reference
+        """A grid variant: another cell size in the same box."""
+        return self.cells != self.reference * self.box
+
+    @property
+    def is_box_variant(self) -> bool:
+        return self.box != 1
 
     @property
     def name(self) -> str:
-        return f"{self.size}-alpha{self.solid_fraction:g}-cells{self.cells}"
+        return f"{self.size}-alpha{self.solid_fraction:g}-cells{self.cells}" + (f"-box{self.box}" if self.box != 1 else "")
 
 
 def terminal_velocity_of(size: str) -> float:
@@ -86,7 +98,7 @@ def params_for(run: CampaignRun, relaxation_times: float, parcels_per_cell: floa
     tau_r = terminal_velocity_of(run.size) / GRAVITY
     params = dataclasses.replace(
         base, diameter=diameter, superficial_velocity=superficial, solid_fraction=run.solid_fraction,
-        width=round(REFERENCE_BOX[0] * scale, 4), height=round(REFERENCE_BOX[1] * scale, 4),
+        width=round(REFERENCE_BOX[0] * scale, 4) * run.box, height=round(REFERENCE_BOX[1] * scale, 4) * run.box,
         ny=run.cells, nz=run.cells, parcels=int(round(parcels_per_cell * run.cells**2)),
         max_collision_probability=max_collision_probability,
         end_time=round(relaxation_times * tau_r, 4),
@@ -100,6 +112,7 @@ def campaign_specs(
     sizes: Sequence[str] = tuple(SIZES),
     fractions: dict[str, Sequence[float]] | None = None,
     grid_variants: dict[str, tuple[float, Sequence[int]]] | None = None,
+    box_variants: dict[str, tuple[float, int]] | None = None,
     *,
     relaxation_times: float = 200.0,
     parcels_per_cell: float = PARCELS_PER_CELL,
@@ -124,6 +137,8 @@ def campaign_specs(
         fractions = {s: DEFAULT_FRACTIONS + EXTRA_FRACTIONS.get(s, ()) for s in sizes}
     if grid_variants is None:
         grid_variants = {s: v for s, v in GRID_VARIANTS.items() if s in sizes}
+    if box_variants is None:
+        box_variants = {s: v for s, v in BOX_VARIANTS.items() if s in sizes}
     runs: dict[str, CampaignRun] = {}
     for size in sizes:
         for alpha in fractions.get(size, ()):
@@ -141,6 +156,15 @@ def campaign_specs(
                 raise SweepError(f"{STUDY}: {n} cells is too few")
             run = CampaignRun(size, float(alpha), int(n), cells)
             runs[run.name] = run
+    for size, (alpha, factor) in box_variants.items():
+        if size not in SIZES:
+            raise SweepError(f"{STUDY}: unknown particle size {size!r} in the box variants")
+        if not 0 < alpha < 0.64:
+            raise SweepError(f"{STUDY}: mean solid fraction {alpha:g} is impossible (it must be in (0, 0.64))")
+        if factor < 2:
+            raise SweepError(f"{STUDY}: a box variant's factor must be at least 2, not {factor}")
+        run = CampaignRun(size, float(alpha), cells * int(factor), cells, int(factor))
+        runs[run.name] = run
     specs = []
     try:
         for name, run in runs.items():

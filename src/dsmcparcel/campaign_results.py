@@ -84,7 +84,7 @@ def _analyse(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: P
     common: dict[str, Any] = {}
     coarsest: dict[tuple[str, float], int] = {}
     for run in runs.values():
-        if run.is_variant:
+        if run.is_variant and not run.is_box_variant:
             key = (run.size, run.solid_fraction)
             coarsest[key] = min(coarsest.get(key, run.reference), run.cells)
     for spec in specs:
@@ -99,7 +99,7 @@ def _analyse(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: P
                                          options=metric_options(run.cells, run.reference))
                 if m is not None:
                     metric[spec.name] = m
-            target = coarsest.get((run.size, run.solid_fraction))
+            target = None if run.is_box_variant else coarsest.get((run.size, run.solid_fraction))
             if target is not None:
                 k = run.cells // target
                 common[spec.name] = r if k == 1 else analyse_finished_run(
@@ -137,7 +137,7 @@ def _fig5(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
     ax = figure.add_subplot()
     for size in SIZES:
         rows = sorted((runs[n].solid_fraction, r) for n, r in per_run.items()
-                      if runs[n].size == size and not runs[n].is_variant)
+                      if runs[n].size == size and not runs[n].is_variant and not runs[n].is_box_variant)
         rows = [(a, r) for a, r in rows if r["d_cl_distribution"]["n_V"] > 0]
         if not rows:
             continue
@@ -165,7 +165,7 @@ def _fig6(runs: dict[str, CampaignRun], per_run: dict[str, Any], fit: dict[str, 
     xs = []
     for name, r in per_run.items():
         run = runs[name]
-        if run.is_variant:
+        if run.is_variant or run.is_box_variant:
             continue
         d, sigma = _point(r)
         if not math.isfinite(d):
@@ -231,13 +231,14 @@ def _slip(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
         if x.get("value") is None or y.get("value") is None:
             continue
         ax.errorbar([x["value"]], [-y["value"] / v_t], xerr=[x.get("ci95") or 0], yerr=[(y.get("ci95") or 0) / v_t],
-                    fmt="s" if runs[name].is_variant else "o", color=COLOURS[runs[name].size], capsize=3)
+                    fmt="s" if runs[name].is_variant else "D" if runs[name].is_box_variant else "o",
+                    color=COLOURS[runs[name].size], capsize=3)
     for size, colour in COLOURS.items():
         ax.plot([], [], "o", color=colour, label=size)
     ax.axhline(1, color="k", lw=0.6, ls=":")
     ax.set_xlabel("clustering degree (share of the solids in clusters)")
     ax.set_ylabel(r"slip velocity / $v_t$ (steady-window mean, 95 %)")
-    ax.set_title("slip against clustering degree (squares: grid variants)", fontsize=9)
+    ax.set_title("slip against clustering degree (squares: grid variants, diamonds: box variants)", fontsize=9)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     return _save(figure, path, 100)
@@ -257,7 +258,8 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
                 out.append((relaxation_distance_of(runs[n].size), d, s))
         return out
 
-    reference = [n for n in per_run if not runs[n].is_variant]
+    reference = [n for n in per_run if not runs[n].is_variant and not runs[n].is_box_variant]
+    in_own_box = {n: r for n, r in per_run.items() if not runs[n].is_box_variant}
     main_cells = next(iter(runs.values())).reference if runs else REFERENCE_CELLS
     valid_reference = [n for n in reference if _valid(per_run[n])]
     fits: dict[str, Any] = {
@@ -268,12 +270,12 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
     for alpha in by_fraction:
         fits[f"reference grid, alpha {alpha:g}"] = power_law_of(
             points([n for n in reference if runs[n].solid_fraction == alpha], per_run))
-    variant_cells = sorted({runs[n].cells for n in per_run if runs[n].is_variant})
-    variant_sizes = sorted({runs[n].size for n in per_run if runs[n].is_variant})
+    variant_cells = sorted({runs[n].cells for n in in_own_box if runs[n].is_variant})
+    variant_sizes = sorted({runs[n].size for n in in_own_box if runs[n].is_variant})
     for cells in [main_cells, *variant_cells]:
-        names = [n for n in per_run if runs[n].cells == cells and runs[n].size in variant_sizes
+        names = [n for n in in_own_box if runs[n].cells == cells and runs[n].size in variant_sizes
                  and any(runs[m].is_variant and runs[m].solid_fraction == runs[n].solid_fraction
-                         for m in per_run)]
+                         for m in in_own_box)]
         fits[f"{cells} x {cells} cells (thresholds in cells)"] = power_law_of(points(names, per_run))
         src = per_run if cells == main_cells else metric
         fits[f"{cells} x {cells} cells (thresholds in metres)"] = power_law_of(points(names, src))
@@ -293,6 +295,7 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         "runs_finished": sorted(per_run),
         "runs_missing": [s.name for s in specs if s.name not in per_run],
         "power_laws": fits,
+        "box_variants": _box_comparison(runs, per_run),
         "total_wall_time": total_wall,
         "runs": {n: {"size": runs[n].size, "solid_fraction": runs[n].solid_fraction, "cells": runs[n].cells,
                      "relaxation_distance": relaxation_distance_of(runs[n].size),
@@ -308,6 +311,33 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
     (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, common, fits, figures, total_wall))
     say(f"cluster_campaign: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
     return document
+
+
+#: The statistics the box comparison sets side by side
+BOX_STATISTICS = ("log_d_cl", "clustering_degree", "relative_variance", "slip_velocity", "clusters_per_area")
+
+
+def _box_comparison(runs: dict[str, CampaignRun], per_run: dict[str, Any]) -> dict[str, Any]:
+    """Each finished box variant beside the run of its size and fraction in the size's own box
+    (same cells per metre): value and 95 % interval of each statistic, and their ratio."""
+    out: dict[str, Any] = {}
+    for name, run in runs.items():
+        if not run.is_box_variant or name not in per_run:
+            continue
+        partner = next((n for n, r in runs.items() if r.size == run.size and r.solid_fraction == run.solid_fraction
+                        and not r.is_box_variant and not r.is_variant), None)
+        if partner is None or partner not in per_run:
+            out[name] = {"box": run.box, "reference_run": partner, "statistics": None}
+            continue
+        rows = {}
+        for key in BOX_STATISTICS:
+            a = per_run[partner]["statistics"].get(key, {})
+            b = per_run[name]["statistics"].get(key, {})
+            va, vb = a.get("value"), b.get("value")
+            rows[key] = {"reference_box": va, "reference_ci95": a.get("ci95"), "box_variant": vb,
+                         "box_variant_ci95": b.get("ci95")}
+        out[name] = {"box": run.box, "reference_run": partner, "statistics": rows}
+    return out
 
 
 def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: dict[str, Any],
@@ -327,6 +357,18 @@ def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: d
         lines.append(f"| {label} | {fit['points']} | {fit['exponent']:.3f} | {fit['exponent_ci95_low']:.3f} to "
                      f"{fit['exponent_ci95_high']:.3f} | {'yes' if fit['seed_exponent_inside_ci95'] else 'no'} | "
                      f"{_fmt(fit['reduced_chi2'])} |")
+    boxes = _box_comparison(runs, per_run)
+    if boxes:
+        lines += ["", "## Box variants: the same cells per metre in a box twice as wide and high", "",
+                  "| run | beside | " + " | ".join(BOX_STATISTICS) + " |", "|---|---|" + "---|" * len(BOX_STATISTICS)]
+        for name, b in sorted(boxes.items()):
+            if b["statistics"] is None:
+                lines.append(f"| {name} | {b['reference_run']} (not finished) |" + " |" * len(BOX_STATISTICS))
+                continue
+            cells = [f"{_fmt(r['box_variant'])} ± {_fmt(r['box_variant_ci95'])} against "
+                     f"{_fmt(r['reference_box'])} ± {_fmt(r['reference_ci95'])}" for r in b["statistics"].values()]
+            lines.append(f"| {name} | {b['reference_run']} | " + " | ".join(cells) + " |")
+        lines += ["", "log_d_cl is the batch mean of ln d_cl (d_cl in m); the intervals are 95 %."]
     lines += ["", "## Runs", "",
               "| run | parcels | window (tau_R) | steady (variance, slip) | V clusters | d_cl geometric mean (m) | "
               "d_cl median, 10-90 % (m) | d_cl median, 10-90 % (cells) | d_cl median, thresholds in metres (m) | "

@@ -30,6 +30,7 @@ def parser() -> argparse.ArgumentParser:
                    help="mean solid fractions for every size (default "
                         f"{','.join(f'{a:g}' for a in DEFAULT_FRACTIONS)}, and 0.02 for d61um)")
     p.add_argument("--no-grid-variants", action="store_true", help="leave out the 20x20 and 80x80 variants")
+    p.add_argument("--no-box-variants", action="store_true", help="leave out the boxes twice as wide and high")
     p.add_argument("--relaxation-times", type=float, default=200.0, help="run length in tau_R (default 200)")
     p.add_argument("--parcels-per-cell", type=float, default=PARCELS_PER_CELL,
                    help=f"parcels per cell (default {PARCELS_PER_CELL})")
@@ -46,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
         sizes = [s.strip() for s in args.sizes.split(",") if s.strip()]
         fractions = {s: args.fractions for s in sizes} if args.fractions is not None else None
         specs, runs = campaign_specs(
-            sizes, fractions, {} if args.no_grid_variants else None,
+            sizes, fractions, {} if args.no_grid_variants else None, {} if args.no_box_variants else None,
             relaxation_times=args.relaxation_times, parcels_per_cell=args.parcels_per_cell,
             max_collision_probability=args.max_collision_probability, cells=args.cells)
         if not args.analyse:
