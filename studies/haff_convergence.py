@@ -29,7 +29,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "src"))
 
-from dsmc_common import GasSpec, all_statistics, haff_tau, haff_temperature, run_segments, write_gas_case  # noqa: E402
+from dsmc_common import GasSpec, haff_tau, haff_temperature, run_segments, write_gas_case  # noqa: E402
+from dsmcparcel.series import read_collision_series  # noqa: E402
 
 EDGES = [0, 0.5, 1, 1.5, 2, 3, 4, 5.5, 7.5, 10]
 
@@ -39,7 +40,7 @@ def one_run(work: Path, model: str, ppc: int, cfl: float, e: float, cells: int, 
                    seed=seed, delta_t=0.01, end_time=1.0)
     case = write_gas_case(work / f"{model}_ppc{ppc}_cfl{cfl}_e{e}", spec)
     wall = run_segments(case, spec, EDGES, cfl)
-    s = all_statistics(case, model)
+    s = read_collision_series(case, model)
     Th = haff_temperature(s["time"], spec)
     rel = s["T"] / Th - 1
     return {

@@ -3,6 +3,7 @@ reading results back as numpy arrays."""
 
 from __future__ import annotations
 
+import hashlib
 import shutil
 import subprocess
 import time
@@ -131,3 +132,20 @@ def report(name: str, error: float, wall_time: float, **extra: float) -> None:
     """Print a verification result: the error and the wall time it took."""
     details = "".join(f" {k}={v:.6g}" for k, v in extra.items())
     print(f"\n[verification] {name}: error={error:.3e} wall={wall_time:.3f}s{details}")
+
+
+def short_riser(case: Path, **changes):
+    """A 6x6-cell riser of 500 parcels for 0.01 s, written twice; ``changes`` go to RiserParameters."""
+    from dsmcparcel.riser import RiserParameters, write_riser_case
+
+    settings = dict(ny=6, nz=6, parcels=500, width=0.015, height=0.01875, solid_fraction=0.004,
+                    end_time=0.01, write_interval=0.005)
+    params = RiserParameters(**(settings | changes))
+    write_riser_case(case, params)
+    return params
+
+
+def tree_digest(folder: Path) -> dict[str, str]:
+    """Every file under ``folder`` but the logs, with its content hash."""
+    return {str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(folder.rglob("*")) if p.is_file() and not p.name.startswith("log.")}

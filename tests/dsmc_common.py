@@ -30,7 +30,7 @@ from dsmcparcel.cloudcase import CloudSettings, write_cloud_case
 from dsmcparcel.lagrangian import convert_to_coordinates, write_cloud
 from dsmcparcel.mesh import PeriodicBox
 from dsmcparcel.openfoam import foam_env
-from dsmcparcel.series import COLLISION_COLUMNS, read_collision_series
+from dsmcparcel.series import COLLISION_COLUMNS
 
 COLUMNS = COLLISION_COLUMNS
 
@@ -247,11 +247,6 @@ def run_segments(case: Path, spec: GasSpec, edges: list[float], c: float, parall
     if timing is not None:
         timing.update(wall=wall, cpu=cpu)
     return wall
-
-
-def all_statistics(case: Path, model: str, cloud: str = "cloud") -> dict[str, np.ndarray]:
-    """collisions.dat of every start time (segments) joined in time order (dsmcparcel.series)."""
-    return read_collision_series(case, model, cloud)
 
 
 # ---------------------------------------------------------------------------

@@ -9,7 +9,6 @@ aside as ``<time>.incomplete`` before it starts.
 
 from __future__ import annotations
 
-import hashlib
 import os
 import re
 import shutil
@@ -22,7 +21,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from conftest import foam_command, read_lagrangian, run_foam
+from conftest import foam_command, read_lagrangian, run_foam, short_riser, tree_digest
 from dsmcparcel.openfoam import foam_env
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
 from dsmcparcel.series import read_riser_series
@@ -151,16 +150,8 @@ def test_kills_at_random_moments_resume_to_the_uninterrupted_run(tmp_path, ranks
             np.testing.assert_allclose(fb, fa, rtol=1e-10, atol=1e-14, err_msg=field)
 
 
-def tree_digest(case: Path) -> dict[str, str]:
-    """Every file of a case but the logs, with its content hash."""
-    return {str(p.relative_to(case)): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(case.rglob("*")) if p.is_file() and not p.name.startswith("log.")}
-
-
 def short_case(case: Path) -> None:
-    write_riser_case(case, RiserParameters(
-        ny=6, nz=6, parcels=500, width=0.015, height=0.01875, solid_fraction=0.004,
-        end_time=0.01, write_interval=0.005, collision_model="modifiedNanbu"))
+    short_riser(case, collision_model="modifiedNanbu")
 
 
 def test_finished_run_restarted_exits_0_and_changes_nothing(tmp_path):

@@ -64,8 +64,9 @@ import numpy as np
 import pytest
 
 from conftest import report
-from dsmc_common import (all_statistics, cooling_prediction, cooling_runs, haff_tau, haff_temperature,
+from dsmc_common import (cooling_prediction, cooling_runs, haff_tau, haff_temperature,
                          parcels_for_time_average, stationary_sigma, step_increment_z, time_average_sigma)
+from dsmcparcel.series import read_collision_series
 
 #: (model, e) -> (total parcels, independent boxes)
 CASES = {
@@ -94,7 +95,7 @@ def haff_runs(tmp_path_factory):
 
 def combine(runs):
     """Statistics, prediction and wall time of independent boxes as one gas."""
-    stats = [all_statistics(case, spec.model) for case, spec, _ in runs]
+    stats = [read_collision_series(case, spec.model) for case, spec, _ in runs]
     preds = [cooling_prediction(s, spec) for s, (_, spec, _) in zip(stats, runs)]
     t = stats[0]["time"]
     for s in stats[1:]:

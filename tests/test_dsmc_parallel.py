@@ -23,9 +23,10 @@ import time
 import numpy as np
 
 from conftest import report
-from dsmc_common import (COOLING_EDGES, COOLING_NU_DT, all_statistics, cooling_prediction, cooling_runs,
+from dsmc_common import (COOLING_EDGES, COOLING_NU_DT, cooling_prediction, cooling_runs,
                          cooling_spec, decompose, haff_temperature, run_segments, time_average_sigma,
                          write_gas_case)
+from dsmcparcel.series import read_collision_series
 
 KEY = ("noTimeCounter", 0.8, 25000, 0)   # the serial run of test_dsmc_haff.py
 
@@ -39,8 +40,8 @@ def test_parallel_cooling_matches_serial(tmp_path, tmp_path_factory):
     run_segments(par, spec, COOLING_EDGES, COOLING_NU_DT, parallel=2, timing=timing_par)
     wall = time.perf_counter() - t0
 
-    s = all_statistics(serial, spec.model)
-    p = all_statistics(par, spec.model)
+    s = read_collision_series(serial, spec.model)
+    p = read_collision_series(par, spec.model)
     assert np.array_equal(p["nParcels"], s["nParcels"])
     assert len(p["time"]) == len(s["time"]) and np.allclose(p["time"], s["time"], rtol=1e-12)
     d = p["T"] / s["T"] - 1
@@ -70,7 +71,7 @@ def test_parallel_same_seed_reproducible(tmp_path):
         case = write_gas_case(tmp_path / name, spec)
         decompose(case, 2, "y")
         run_segments(case, spec, [0, 0.2, 0.4], 0.1, parallel=2)
-        runs.append(all_statistics(case, "modifiedNanbu"))
+        runs.append(read_collision_series(case, "modifiedNanbu"))
     wall = time.perf_counter() - t0
     assert runs[0]["nParcels"].min() == 4000
     same = np.array_equal(runs[0]["T"], runs[1]["T"]) and np.array_equal(runs[0]["nColl"], runs[1]["nColl"])

@@ -4,13 +4,12 @@ dictionary take effect, and a missing or impossible entry is named with nothing 
 
 from __future__ import annotations
 
-import hashlib
 import subprocess
 
 import numpy as np
 import pytest
 
-from conftest import read_lagrangian
+from conftest import read_lagrangian, tree_digest
 from dsmcparcel.cli import main
 from dsmcparcel.initcloud import DICTIONARY, read_initial_cloud
 from dsmcparcel.openfoam import foam_env
@@ -21,8 +20,7 @@ PARAMS = RiserParameters(ny=6, nz=6, parcels=500, width=0.015, height=0.01875, s
 
 
 def cloud_digest(case) -> dict[str, str]:
-    folder = case / "0" / "lagrangian" / "cloud"
-    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.iterdir())}
+    return tree_digest(case / "0" / "lagrangian" / "cloud")
 
 
 def foam_dictionary(path, *args: str) -> None:

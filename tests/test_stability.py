@@ -13,9 +13,10 @@ import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from conftest import run_foam
-from dsmcparcel.riser import RiserParameters, write_riser_case
+from conftest import run_foam, short_riser
+from dsmcparcel.riser import RiserParameters
 from dsmcparcel.stability import CORNERS, run_corner
+from dsmcparcel.writes import time_names
 
 BALANCE = 1e-3  # of the mixture weight, at every step
 
@@ -26,11 +27,7 @@ def corner(name: str):
 
 
 def short_case(case, **changes) -> RiserParameters:
-    settings = dict(ny=6, nz=6, parcels=500, width=0.015, height=0.01875, solid_fraction=0.004,
-                    end_time=0.01, write_interval=0.005, collision_model="noTimeCounter")
-    params = RiserParameters(**(settings | changes))
-    write_riser_case(case, params)
-    return params
+    return short_riser(case, **({"collision_model": "noTimeCounter"} | changes))
 
 
 def assert_clean_failure(result, *phrases: str) -> None:
@@ -42,8 +39,8 @@ def assert_clean_failure(result, *phrases: str) -> None:
 
 
 def written_times(case) -> list[str]:
-    return sorted(p.name for p in case.iterdir() if p.is_dir() and re.fullmatch(r"[0-9.e+-]+", p.name)
-                  and p.name != "0")
+    """The times after the initial one."""
+    return time_names(case)[1:]
 
 
 def test_negative_deltaT_is_refused(tmp_path):

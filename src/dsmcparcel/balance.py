@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["STANDARD_GRAVITY", "mixture_weight", "momentum_residual"]
+__all__ = ["STANDARD_GRAVITY", "mixture_weight", "momentum_residual", "series_residual"]
 
 STANDARD_GRAVITY = 9.81
 

@@ -290,12 +290,13 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         _slip(runs, per_run, results / "slip_vs_clustering_degree.png").name,
     ]
     total_wall = sum(r["wall_time"] for r in per_run.values())
+    boxes = _box_comparison(runs, per_run)
     document = {
         "study": "cluster_campaign",
         "runs_finished": sorted(per_run),
         "runs_missing": [s.name for s in specs if s.name not in per_run],
         "power_laws": fits,
-        "box_variants": _box_comparison(runs, per_run),
+        "box_variants": boxes,
         "total_wall_time": total_wall,
         "runs": {n: {"size": runs[n].size, "solid_fraction": runs[n].solid_fraction, "cells": runs[n].cells,
                      "relaxation_distance": relaxation_distance_of(runs[n].size),
@@ -308,7 +309,8 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         "figures": figures,
     }
     (results / "record.json").write_text(json.dumps(json_safe(document), indent=1, allow_nan=False) + "\n")
-    (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, common, fits, figures, total_wall))
+    (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, common, fits, boxes, figures,
+                                                  total_wall))
     say(f"cluster_campaign: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
     return document
 
@@ -319,7 +321,7 @@ BOX_STATISTICS = ("log_d_cl", "clustering_degree", "relative_variance", "slip_ve
 
 def _box_comparison(runs: dict[str, CampaignRun], per_run: dict[str, Any]) -> dict[str, Any]:
     """Each finished box variant beside the run of its size and fraction in the size's own box
-    (same cells per metre): value and 95 % interval of each statistic, and their ratio."""
+    (same cells per metre): value and 95 % interval of each statistic."""
     out: dict[str, Any] = {}
     for name, run in runs.items():
         if not run.is_box_variant or name not in per_run:
@@ -333,16 +335,15 @@ def _box_comparison(runs: dict[str, CampaignRun], per_run: dict[str, Any]) -> di
         for key in BOX_STATISTICS:
             a = per_run[partner]["statistics"].get(key, {})
             b = per_run[name]["statistics"].get(key, {})
-            va, vb = a.get("value"), b.get("value")
-            rows[key] = {"reference_box": va, "reference_ci95": a.get("ci95"), "box_variant": vb,
-                         "box_variant_ci95": b.get("ci95")}
+            rows[key] = {"reference_box": a.get("value"), "reference_ci95": a.get("ci95"),
+                         "box_variant": b.get("value"), "box_variant_ci95": b.get("ci95")}
         out[name] = {"box": run.box, "reference_run": partner, "statistics": rows}
     return out
 
 
 def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: dict[str, Any],
-              metric: dict[str, Any], common: dict[str, Any], fits: dict[str, Any], figures: list[str],
-              total_wall: float) -> str:
+              metric: dict[str, Any], common: dict[str, Any], fits: dict[str, Any], boxes: dict[str, Any],
+              figures: list[str], total_wall: float) -> str:
     lines = ["# Seed 000's campaign: cluster size against solid fraction and relaxation distance", "",
              "Made by `studies/cluster_campaign.py` (`dsmcparcel.campaign`, `dsmcparcel.campaign_results`); every "
              "number is in `record.json`, each run's in `runs/<name>.json` with its parameters, seed, commit and "
@@ -357,7 +358,6 @@ def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: d
         lines.append(f"| {label} | {fit['points']} | {fit['exponent']:.3f} | {fit['exponent_ci95_low']:.3f} to "
                      f"{fit['exponent_ci95_high']:.3f} | {'yes' if fit['seed_exponent_inside_ci95'] else 'no'} | "
                      f"{_fmt(fit['reduced_chi2'])} |")
-    boxes = _box_comparison(runs, per_run)
     if boxes:
         lines += ["", "## Box variants: the same cells per metre in a box twice as wide and high", "",
                   "| run | beside | " + " | ".join(BOX_STATISTICS) + " |", "|---|---|" + "---|" * len(BOX_STATISTICS)]

@@ -117,8 +117,7 @@ def read_initial_cloud(case: Path) -> InitialCloud:
     if not path.is_file():
         raise InitialCloudError(path, "(file)", "missing: the initial cloud's dictionary")
     try:
-        data = FoamFile(path)
-        keys = {k: data[k] for k in data if k != "FoamFile"} if hasattr(data, "__iter__") else {}
+        keys = FoamFile(path).as_dict()
     except Exception as error:  # foamlib's parse errors
         raise InitialCloudError(path, "(file)", f"unreadable: {error}") from error
     alpha = _number(path, keys, "solidFraction")

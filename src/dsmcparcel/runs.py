@@ -44,7 +44,7 @@ from foamlib import FoamFile
 
 from .openfoam import PROJECT_DIR, foam_process
 from .riser import RiserParameters, write_riser_case
-from .writes import MARKER, SET_ASIDE_SUFFIX, processor_folders, split_times, time_names
+from .writes import MARKER, SET_ASIDE_SUFFIX, processor_folders, split_times
 
 __all__ = [
     "RUN_RECORD",
@@ -201,10 +201,10 @@ def latest_complete_time(folder: Path, announce: Callable[[str], None] = print) 
     older solver's) and its files are whole: every file to its end divider,
     the cloud's files all there and of one length, uniform/time.
     """
-    times = time_names(folder)
+    split = split_times([folder])
+    times = split.names
     if len(times) < 2:
         return None
-    split = split_times([folder])
     # Until a complete write is seen, a write must hold at least what the
     # solver always writes: the initial cloud's files and the gas fields
     initial = folder / times[0]

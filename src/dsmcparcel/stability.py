@@ -25,6 +25,7 @@ import argparse
 import dataclasses
 import json
 import math
+import shutil
 import sys
 import time
 from collections import Counter
@@ -131,8 +132,6 @@ def run_corner(corner: Corner, runs: Path) -> dict[str, Any]:
         row.update(outcome="refused", message=str(error), written=case.exists())
         return row
     if case.exists():
-        import shutil
-
         shutil.rmtree(case)
     write_riser_case(case, params)
     if corner.controls:

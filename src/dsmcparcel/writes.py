@@ -65,6 +65,11 @@ class TimeSplit:
     incomplete: tuple[str, ...]
     marked: bool  # whether the folder's times carry markers at all
 
+    @property
+    def names(self) -> list[str]:
+        """Every time, complete or not, in time order."""
+        return sorted(self.complete + self.incomplete, key=float)
+
     def announcement(self, where: Path) -> str | None:
         """One line naming the incomplete times, or None."""
         if not self.incomplete:

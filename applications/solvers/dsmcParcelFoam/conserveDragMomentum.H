@@ -25,7 +25,7 @@ License
 //
 // The parcels' mass and momentum after the correction, for
 // writeRiserStatistics.H: the cloud's sums of the step plus the momentum
-// given, sum over cells of cellMass*dUp.
+// given.
 scalar parcelMass = 0;
 vector parcelMomentum(Zero);
 {
@@ -40,60 +40,52 @@ vector parcelMomentum(Zero);
         const scalarField& cellMass = sums.cellMass;
 
         vectorField dUp(mesh.nCells(), Zero);
-        vector momentumGiven(Zero);
 
-        // A cell whose parcels all left it during the step (UCoeff from
-        // their first sub-steps, no mass at the end) hands its momentum to
-        // the parcels of its face neighbours, shared by mass, or where they
-        // are empty too, to all parcels.  Dropping it lost momentum in
-        // proportion to the empty cells: 3e-3 of the weight in a step at 10
-        // parcels per cell, several weights in stiff coupling (issue 16).
+        // The parcels get all the momentum the gas took, UCoeff*dUc summed
+        // over the cells.  A cell whose parcels all left it during the step
+        // (UCoeff from their first sub-steps, no mass at the end) hands its
+        // share to the parcels of its face neighbours, shared by mass, or
+        // where they are empty too, to all parcels.  Dropping it lost
+        // momentum in proportion to the empty cells: 1.6e-3 of the weight
+        // in a step at 10 parcels per cell, several weights in stiff
+        // coupling (issue 16).  An empty cell's dUp reaches no parcel.
         const labelListList& cellCells = mesh.cellCells();
+        vector momentumGiven(Zero);
         vector unplaced(Zero);
         forAll(dUp, celli)
         {
             const vector momentum = UCoeff[celli]*dUc[celli];
+            momentumGiven += momentum;
             if (cellMass[celli] > 0)
             {
                 dUp[celli] += momentum/cellMass[celli];
+                continue;
             }
-            else if (UCoeff[celli] > 0)
+            if (UCoeff[celli] <= 0)
             {
-                scalar neighbourMass = 0;
+                continue;
+            }
+            scalar neighbourMass = 0;
+            for (const label nbr : cellCells[celli])
+            {
+                neighbourMass += cellMass[nbr];
+            }
+            if (neighbourMass > 0)
+            {
                 for (const label nbr : cellCells[celli])
                 {
-                    neighbourMass += cellMass[nbr];
+                    dUp[nbr] += momentum/neighbourMass;
                 }
-                if (neighbourMass > 0)
-                {
-                    for (const label nbr : cellCells[celli])
-                    {
-                        if (cellMass[nbr] > 0)
-                        {
-                            dUp[nbr] += momentum/neighbourMass;
-                        }
-                    }
-                }
-                else
-                {
-                    unplaced += momentum;
-                }
+            }
+            else
+            {
+                unplaced += momentum;
             }
         }
         reduce(unplaced, sumOp<vector>());
         if (magSqr(unplaced) > 0 && parcelMass > 0)
         {
-            forAll(dUp, celli)
-            {
-                if (cellMass[celli] > 0)
-                {
-                    dUp[celli] += unplaced/parcelMass;
-                }
-            }
-        }
-        forAll(dUp, celli)
-        {
-            momentumGiven += cellMass[celli]*dUp[celli];
+            dUp += unplaced/parcelMass;
         }
         parcelMomentum += returnReduce(momentumGiven, sumOp<vector>());
 
