@@ -11,6 +11,7 @@ import sys
 import pytest
 
 from dsmcparcel.openfoam import PROJECT_DIR as ROOT
+from dsmcparcel.riser import read_riser_parameters
 
 RUNS = ("same", "mppic", "parallel", "halves", "mppic_parallel")
 
@@ -62,13 +63,13 @@ def test_halves_are_one_ranks_share(record):
     size and parcels per cell; dsmcParcelFoam holds the same superficial
     velocity in it, so it carries the same mean flow as the full box."""
     data, _, work = record
-    full = json.loads((work / "same" / "riserParameters.json").read_text())
+    full = read_riser_parameters(work / "same")
     for name in ("a", "b"):
-        half = json.loads((work / "halves" / name / "riserParameters.json").read_text())
-        assert half["width"] == full["width"] / 2 and half["ny"] == full["ny"] // 2
-        assert half["height"] == full["height"] and half["nz"] == full["nz"]
-        assert half["parcels"] == full["parcels"] // 2
-        assert half["solid_fraction"] == full["solid_fraction"]
+        half = read_riser_parameters(work / "halves" / name)
+        assert half.width == full.width / 2 and half.ny == full.ny // 2
+        assert half.height == full.height and half.nz == full.nz
+        assert half.parcels == full.parcels // 2
+        assert half.solid_fraction == full.solid_fraction
     same, halves = data["runs"]["same"], data["runs"]["halves"]
     # the cell-mean gas velocity, set by the held superficial velocity
     assert halves["final_mean_gas_velocity_z"] == pytest.approx(same["final_mean_gas_velocity_z"], rel=1e-3)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
-from conftest import mixture_weight, momentum_balance, read_lagrangian, read_riser, report, run_foam, run_riser
+from conftest import mixture_weight, momentum_balance, read_lagrangian, read_riser, report, run_foam, run_riser, tree_digest
 
 G = 9.81
 
@@ -259,6 +259,7 @@ def test_clusters_grow_in_the_tutorial(copy_case):
     from dsmcparcel.openfoam import foam_env
 
     case = copy_case("tutorials/riser61um")
+    committed = tree_digest(case)
     subprocess.run([str(case / "Allclean")], capture_output=True, check=True, env=foam_env())
     start = time.perf_counter()
     result = subprocess.run([str(case / "Allrun")], capture_output=True, text=True, timeout=900, env=foam_env())
@@ -270,6 +271,9 @@ def test_clusters_grow_in_the_tutorial(copy_case):
     assert data["time"][-1] == pytest.approx(1.0)
     assert np.all(data["parcels"] == 40000)
     assert final / initial >= 5
+    # Allclean returns the directory to the committed files
+    subprocess.run([str(case / "Allclean")], capture_output=True, check=True, env=foam_env())
+    assert tree_digest(case) == committed
 
 
 def test_global_momentum_balance(tmp_path):

@@ -576,3 +576,23 @@ def test_run_matrix_announces_a_write_it_sets_aside(finished, tmp_path):
     named = [line for line in said if "0.1.incomplete" in line]
     assert len(named) == 1, said
     assert (case / "0.1.incomplete").is_dir()
+
+
+def test_time_left_is_measured_per_particle_size_and_shared_among_jobs():
+    """The matrix's forecast: a waiting run costs its estimated cost at the
+    wall time per unit cost measured on the finished runs of its particle
+    size (the median of all finished runs where its size has none), a
+    running run what its own pace leaves, and the jobs share the sum."""
+    from dsmcparcel.runs import Progress
+    from dsmcparcel.sweep import _Forecast
+
+    cost = {"a1": 10.0, "a2": 20.0, "b1": 10.0, "b2": 40.0, "c1": 5.0, "c2": 10.0}
+    size = {"a1": 1.0, "a2": 1.0, "b1": 2.0, "b2": 2.0, "c1": 3.0, "c2": 3.0}
+    forecast = _Forecast(cost, size, jobs=2)
+    # before anything has finished, the running runs' pace: 60 s for half of c1's 5 units
+    running = [Progress("c1", simulated=0.5, end_time=1.0, wall=60.0)]
+    assert forecast.left(["a2"], running) == pytest.approx((20 * 60 / 2.5 + 60) / 2)
+    forecast.finished("a1", 100.0)  # 10 s a unit for size 1
+    forecast.finished("b1", 30.0)   # 3 s a unit for size 2
+    # a2: 20 x 10 s; b2: 40 x 3 s; c2 (no finished run of its size): 10 x median(10, 3) s; c1: 60 s left
+    assert forecast.left(["a2", "b2", "c2"], running) == pytest.approx((200 + 120 + 65 + 60) / 2)

@@ -5,7 +5,6 @@ uniform dense suspension's slip against its force balance."""
 from __future__ import annotations
 
 import dataclasses
-import json
 import re
 
 import numpy as np
@@ -17,8 +16,8 @@ from dsmcparcel.io import Case
 from dsmcparcel.physics import terminal_velocity, uniform_suspension_slip
 from dsmcparcel.report import analyse_case
 from dsmcparcel.initcloud import staggered_lattice
-from dsmcparcel.riser import PRESETS, write_riser_case
-from conftest import mixture_weight, momentum_balance, read_lagrangian, read_riser, report, run_foam, run_riser
+from dsmcparcel.riser import PRESETS, read_riser_parameters, write_riser_case
+from conftest import mixture_weight, momentum_balance, read_lagrangian, report, run_foam, run_riser
 
 G = 9.81
 #: seed 001, Table 1
@@ -60,7 +59,7 @@ def test_commensurate_lattice_puts_the_same_count_in_every_cell():
 
 def test_preset_matches_seed_001_table_1(tmp_path):
     case = write_riser_case(tmp_path / "scene", PRESETS["suspension389-regular"])
-    params = json.loads((case / "riserParameters.json").read_text())
+    params = dataclasses.asdict(read_riser_parameters(case))
     d = read_lagrangian(case, "0", "d")
     n_particle = read_lagrangian(case, "0", "nParticle")
     rho = read_lagrangian(case, "0", "rho")

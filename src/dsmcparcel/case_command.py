@@ -6,10 +6,12 @@ import argparse
 import dataclasses
 import math
 import os
+import shutil
 import sys
 from pathlib import Path
 
-from .riser import MAX_DIAMETER_PER_CELL, PRESETS, RiserParameters, write_riser_case
+from .openfoam import PROJECT_DIR
+from .riser import MAX_DIAMETER_PER_CELL, PRESET_DIRECTORIES, PRESETS, RiserParameters, write_riser_case
 
 #: Fewer parcels per cell than this are warned about, with the Poisson error they leave
 MIN_PARCELS_PER_CELL = 1.0
@@ -60,9 +62,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "case",
         help="write a dsmcParcelFoam riser case",
-        description="Write a complete dsmcParcelFoam case (mesh, dictionaries, gas fields, "
-        "initial parcels) for seed 000's doubly periodic riser. Presets: "
-        + ", ".join(PRESETS),
+        description="Write a dsmcParcelFoam case for seed 000's doubly periodic riser: the preset's "
+        "committed case directory (" + ", ".join(f"{name} {path}" for name, path in PRESET_DIRECTORIES.items())
+        + ") with the parameters given here applied to its dictionaries, its Allrun and Allclean, and "
+        "(unless --dictionaries-only) the mesh and initial parcels, ready for the solver.",
         epilog=f"Limits (issue 16). Refused: a particle diameter above {MAX_DIAMETER_PER_CELL} of the cell size "
         "(the point-particle void fraction of Eq. 16 puts each particle into one cell); a parcel that stands "
         "for fewer than one particle; a case whose memory estimate (0.1 GB + 4.5 kB a cell + 0.35 kB a parcel, "
@@ -76,6 +79,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                         help="write into a folder that holds a case: the case's dictionaries, mesh and "
                         "initial time 0 are rewritten; other time folders, processor* and postProcessing "
                         "are left as they are and named. Also writes a case larger than this machine's memory")
+    parser.add_argument("--dictionaries-only", action="store_true",
+                        help="write the dictionaries, gas fields and scripts only, as the committed case "
+                        "directories hold them; Allrun makes the mesh (blockMesh) and the parcels "
+                        "(dsmcparcel init-cloud)")
     types = {f.name: f.type for f in dataclasses.fields(RiserParameters)}
     for name, text in _OPTIONS.items():
         kind = int if "int" in str(types[name]) else (str if "str" in str(types[name]) else float)
@@ -111,7 +118,8 @@ def run(args: argparse.Namespace) -> int:
                          f"({_listing(case_files)}); give a new folder, or --force to rewrite the case in it")
     kept = [name for name in held if name != "0" and (_is_time(name) or name.startswith("processor")
                                                        or name == "postProcessing")]
-    case = write_riser_case(target, params)
+    case = write_riser_case(target, params, generate=not args.dictionaries_only)
+    _copy_scripts(args.preset, case)
     if "0" in held:
         print(f"dsmcparcel case: rewrote the initial time {target / '0'} (--force)")
     if kept:
@@ -129,8 +137,17 @@ def run(args: argparse.Namespace) -> int:
 
 def _is_case_entry(name: str) -> bool:
     """Part of a case or of its results (scripts such as a tutorial's Allrun are not)."""
-    return (name in ("system", "constant", "postProcessing", "riserParameters.json") or _is_time(name)
+    return (name in ("system", "constant", "postProcessing") or _is_time(name)
             or name.startswith("processor"))
+
+
+def _copy_scripts(preset: str, case: Path) -> None:
+    """The preset's Allrun and Allclean, where the checkout has them and the case does not."""
+    source = PROJECT_DIR / PRESET_DIRECTORIES[preset]
+    for name in ("Allrun", "Allclean"):
+        script = source / name
+        if script.is_file() and not (case / name).exists():
+            shutil.copy2(script, case / name)
 
 
 def _is_time(name: str) -> bool:

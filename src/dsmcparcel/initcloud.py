@@ -30,13 +30,12 @@ from typing import Any
 import numpy as np
 from foamlib import FoamFile
 
-from .foamdicts import write_dict
 from .lagrangian import convert_to_coordinates, write_cloud
 from .mesh import PeriodicBox
 from .writes import mark_complete
 
 __all__ = ["ARRANGEMENTS", "DICTIONARY", "InitialCloud", "InitialCloudError", "box_of", "read_initial_cloud",
-           "staggered_lattice", "write_initial_cloud", "write_initial_cloud_dict"]
+           "staggered_lattice", "write_initial_cloud"]
 
 DICTIONARY = Path("constant") / "initialCloudProperties"
 ARRANGEMENTS = ("random", "regular")
@@ -62,39 +61,6 @@ class InitialCloud:
     mean_velocity: tuple[float, float, float]
     fluctuation_velocity: float
     seed: int
-
-    def dictionary(self) -> dict[str, Any]:
-        return {
-            "solidFraction": self.solid_fraction,
-            "parcels": self.parcels,
-            "diameter": self.diameter,
-            "arrangement": self.arrangement,
-            "meanVelocity": list(self.mean_velocity),
-            "fluctuationVelocity": self.fluctuation_velocity,
-            "seed": self.seed,
-        }
-
-
-_COMMENT = """// The initial parcels, written by `dsmcparcel init-cloud .` into 0/lagrangian/cloud
-// (Allrun does it after blockMesh).  The box is system/blockMeshDict's, the particle
-// density constant/cloudProperties' constantProperties/rho0.
-//   solidFraction        mean solid volume fraction, below 0.64
-//   parcels              simulated particles; each stands for at least one particle
-//   diameter             particle diameter [m]
-//   arrangement          random (uniform) or regular (staggered rows)
-//   meanVelocity         mean parcel velocity [m/s]; the riser's is v_gas - v_t upward
-//   fluctuationVelocity  standard deviation of each velocity component [m/s]
-//   seed                 random seed of the positions and velocities
-"""
-
-
-def write_initial_cloud_dict(case: Path, spec: InitialCloud) -> Path:
-    path = Path(case) / DICTIONARY
-    write_dict(path, spec.dictionary())
-    text = path.read_text()
-    header_end = text.find("}\n", text.find("FoamFile")) + 2  # the comment after the header
-    path.write_text(text[:header_end] + "\n" + _COMMENT + text[header_end:])
-    return path
 
 
 def _number(path: Path, data: Any, key: str, kind: type = float) -> Any:

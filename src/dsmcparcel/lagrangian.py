@@ -132,18 +132,33 @@ def convert_to_coordinates(case_dir: str | Path, time_name: str = "0", cloud_nam
 
     foamFormatConvert reads the positions without their identities and
     writes origId = -1 for every parcel; the identities are written back
-    (the parcel order is kept)."""
+    (the parcel order is kept).  It converts every object of the time, so
+    it runs on a scratch case that holds only the cloud (the case's mesh
+    and dictionaries linked): the gas fields beside the cloud, a committed
+    case's commented 0/U and 0/p, stay as they are."""
+    import shutil
     import subprocess
+    import tempfile
 
     from .openfoam import foam_env
 
     case = Path(case_dir)
     log = case / "log.foamFormatConvert"
-    with log.open("w") as out:
-        result = subprocess.run(
-            ["foamFormatConvert", "-case", str(case), "-time", time_name],
-            stdout=out, stderr=subprocess.STDOUT, env=foam_env(),
-        )
+    moved = (Path(time_name) / "lagrangian", Path(time_name) / "uniform" / "lagrangian")
+    with tempfile.TemporaryDirectory(prefix="cloud-conversion-", dir=case) as scratch_dir:
+        scratch = Path(scratch_dir)
+        for name in ("system", "constant"):
+            (scratch / name).symlink_to((case / name).resolve())
+        for part in moved:
+            (scratch / part).parent.mkdir(parents=True, exist_ok=True)
+            shutil.move(case / part, scratch / part)
+        with log.open("w") as out:
+            result = subprocess.run(
+                ["foamFormatConvert", "-case", str(scratch), "-time", time_name],
+                stdout=out, stderr=subprocess.STDOUT, env=foam_env(),
+            )
+        for part in moved:
+            shutil.move(scratch / part, case / part)
     if result.returncode != 0:
         raise RuntimeError(f"foamFormatConvert failed for {case}: see {log}")
     folder = case / time_name / "lagrangian" / cloud_name

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .casetemplate import TEMPLATE, render
 from .openfoam import foam_env
 
 
@@ -59,40 +60,12 @@ class PeriodicBox:
         return iy + self.ny * iz
 
     def block_mesh_dict(self) -> str:
-        x, w, h = self.dx, self.width, self.height
-        return f"""FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       dictionary;
-    object      blockMeshDict;
-}}
+        """system/blockMeshDict of this box (templates/riser's, commented)."""
+        return render(TEMPLATE / "system" / "blockMeshDict", {
+            "thickness": self.dx, "width": self.width, "height": self.height, "ny": self.ny, "nz": self.nz})
 
-scale 1;
-
-vertices
-(
-    (0 0 0) ({x} 0 0) ({x} {w} 0) (0 {w} 0)
-    (0 0 {h}) ({x} 0 {h}) ({x} {w} {h}) (0 {w} {h})
-);
-
-blocks
-(
-    hex (0 1 2 3 4 5 6 7) (1 {self.ny} {self.nz}) simpleGrading (1 1 1)
-);
-
-boundary
-(
-    left   {{ type cyclic; neighbourPatch right;  faces ((0 4 5 1)); }}
-    right  {{ type cyclic; neighbourPatch left;   faces ((3 2 6 7)); }}
-    bottom {{ type cyclic; neighbourPatch top;    faces ((0 1 2 3)); }}
-    top    {{ type cyclic; neighbourPatch bottom; faces ((4 7 6 5)); }}
-    frontAndBack {{ type empty; faces ((0 3 7 4) (1 5 6 2)); }}
-);
-"""
-
-    def write(self, case_dir: str | Path, run_block_mesh: bool = True) -> None:
-        """Write system/blockMeshDict and (by default) run blockMesh."""
+    def write(self, case_dir: str | Path, mesh: bool = True) -> None:
+        """Write system/blockMeshDict and (by default) mesh it with blockMesh."""
         case = Path(case_dir)
         (case / "system").mkdir(parents=True, exist_ok=True)
         (case / "system" / "blockMeshDict").write_text(self.block_mesh_dict())
@@ -104,11 +77,15 @@ boundary
                 "application blockMesh;\nstartTime 0;\nendTime 0;\ndeltaT 1;\n"
                 "writeControl timeStep;\nwriteInterval 1;\n"
             )
-        if run_block_mesh:
-            log = case / "log.blockMesh"
-            with log.open("w") as out:
-                result = subprocess.run(
-                    ["blockMesh", "-case", str(case)], stdout=out, stderr=subprocess.STDOUT, env=foam_env()
-                )
-            if result.returncode != 0:
-                raise RuntimeError(f"blockMesh failed for {case}: see {log}")
+        if mesh:
+            run_block_mesh(case)
+
+
+def run_block_mesh(case_dir: str | Path) -> None:
+    """blockMesh on the case's system/blockMeshDict (log in log.blockMesh)."""
+    case = Path(case_dir)
+    log = case / "log.blockMesh"
+    with log.open("w") as out:
+        result = subprocess.run(["blockMesh", "-case", str(case)], stdout=out, stderr=subprocess.STDOUT, env=foam_env())
+    if result.returncode != 0:
+        raise RuntimeError(f"blockMesh failed for {case}: see {log}")

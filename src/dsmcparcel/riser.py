@@ -9,24 +9,17 @@ fluctuation per parcel, Sec. 3.1) at random positions or, for seed 001's
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from foamlib import FoamFile
 
-from .cloudcase import DIM_VELOCITY, CloudSettings, write_gravity, write_system
-from .foamdicts import PERIODIC_BOX_BOUNDARY, write_dict, write_vol_field
-from .initcloud import InitialCloud, write_initial_cloud, write_initial_cloud_dict
-from .mesh import PeriodicBox
+from .casetemplate import dictionary_block, write_template
+from .initcloud import ARRANGEMENTS, box_of, read_initial_cloud, write_initial_cloud
+from .mesh import PeriodicBox, run_block_mesh
 from .physics import terminal_velocity, uniform_suspension_slip
-
-#: Kinematic pressure p/rho [m2/s2]
-DIM_KINEMATIC_PRESSURE = (0, 2, -2, 0, 0, 0, 0)
-
-#: Initial parcel positions the template writes
-ARRANGEMENTS = ("random", "regular")
 
 SEED_FORCES = ("MorsiAlexanderDrag", "totalPressureGradient", "weight", "MagnusLift", "SaffmanLift")
 
@@ -189,111 +182,113 @@ PRESETS["suspension389-regular"] = _suspension389("regular")
 PRESETS["suspension389-random"] = _suspension389("random")
 
 
-def write_riser_case(case_dir: str | Path, params: RiserParameters) -> Path:
-    """Write a complete dsmcParcelFoam case for ``params``."""
+#: Where each preset's committed case directory is, relative to the project (issue 19)
+PRESET_DIRECTORIES: dict[str, Path] = {
+    "d61um": Path("cases/d61um"),
+    "d200um": Path("cases/d200um"),
+    "d500um": Path("cases/d500um"),
+    "tutorial": Path("tutorials/riser61um"),
+    "suspension389-regular": Path("cases/suspension389/regular"),
+    "suspension389-random": Path("cases/suspension389/random"),
+}
+
+#: The files that generate a case's mesh and parcels: blockMesh writes constant/polyMesh,
+#: the initialiser 0/lagrangian and 0/uniform (its complete-write marker)
+GENERATED = (Path("constant/polyMesh"), Path("0/lagrangian"), Path("0/uniform"))
+
+
+def write_riser_case(case_dir: str | Path, params: RiserParameters, generate: bool = True) -> Path:
+    """Write the dictionaries and gas fields of a riser case for ``params``
+    (templates/riser, as committed in cases/ and tutorials/); with
+    ``generate`` also its mesh (blockMesh) and initial parcels (the
+    initialiser), as Allrun makes them."""
     case = Path(case_dir)
     case.mkdir(parents=True, exist_ok=True)
-    box = params.box
-    box.write(case)
-    write_system(case, end_time=params.end_time, delta_t=params.delta_t,
-                 write_interval=params.write_interval, application="dsmcParcelFoam")
-    _write_solver_controls(case, params)
-
-    write_gravity(case)
-    write_dict(case / "constant" / "gasProperties", {
-        "rhoGas": params.gas_density,
-        "muGas": params.gas_viscosity,
-        "superficialVelocity": params.superficial_velocity,
-        "alphacMin": 0.36,
-    })
-    forces: dict[str, Any] = {name: None for name in params.forces}
-    if params.particle_stress is not None:
-        forces["particleStress"] = {"particleStressModel": dict(params.particle_stress)}
-    settings = CloudSettings(
-        forces=forces,
-        torque_model=params.torque_model,
-        collision_model=params.collision_model,
-        collision_coeffs=None if params.collision_model == "none" else
-        {"e": params.restitution, "muF": params.friction, "seed": params.seed},
-        coupled=True,
-        rho0=params.particle_density,
-        max_co=params.cloud_max_co,
-    )
-    write_dict(case / "constant" / "cloudProperties", settings.dictionary())
-
-    gas_velocity = (0.0, 0.0, params.superficial_velocity / (1 - params.solid_fraction))
-    write_vol_field(case / "0" / "U", gas_velocity, DIM_VELOCITY, PERIODIC_BOX_BOUNDARY)
-    write_vol_field(case / "0" / "p", 0.0, DIM_KINEMATIC_PRESSURE, PERIODIC_BOX_BOUNDARY)
-
-    # The initial parcels: constant/initialCloudProperties, read back by the initialiser
-    # (dsmcparcel.initcloud; `dsmcparcel init-cloud CASE` does the same)
-    fluctuation = (params.fluctuation_velocity if params.fluctuation_velocity is not None
-                   else 0.1 * params.terminal_velocity)
-    write_initial_cloud_dict(case, InitialCloud(
-        solid_fraction=params.solid_fraction, parcels=params.parcels, diameter=params.diameter,
-        arrangement=params.arrangement, mean_velocity=(0.0, 0.0, params.mean_particle_velocity),
-        fluctuation_velocity=fluctuation, seed=params.seed))
-    write_initial_cloud(case)
-
-    (case / "riserParameters.json").write_text(_json(params))
+    write_template(case, template_values(params))
+    if generate:
+        run_block_mesh(case)
+        write_initial_cloud(case)
     return case
 
 
-def _write_solver_controls(case: Path, params: RiserParameters) -> None:
-    control = case / "system" / "controlDict"
-    with FoamFile(control) as cd:
-        # A rerun continues from the latest complete write (issue 15), not from 0 over the results
-        cd["startFrom"] = "latestTime"
-        cd["writeControl"] = "adjustableRunTime"
-        cd["adjustTimeStep"] = True
-        cd["maxCo"] = params.max_co
-        cd["maxCollisionProbability"] = params.max_collision_probability
-        cd["maxDeltaT"] = params.max_delta_t
-        cd["writeFormat"] = "binary"
-    write_dict(case / "system" / "fvSchemes", {
-        "ddtSchemes": {"default": "Euler"},
-        "gradSchemes": {"default": ("Gauss", "linear")},
-        "divSchemes": {"default": "none", "div(alphaPhic,U)": ("Gauss", "limitedLinearV", 1)},
-        "laplacianSchemes": {"default": ("Gauss", "linear", "corrected")},
-        "interpolationSchemes": {"default": "linear"},
-        "snGradSchemes": {"default": "corrected"},
-    })
-    # pFinal to 1e-7: the riser checks (mixture weight, momentum balance to
-    # 1e-5 of the weight, serial = 2 ranks) give the same figures to 1e-10
-    # as with 1e-9, in half the pressure iterations (6 instead of 12)
-    write_dict(case / "system" / "fvSolution", {
-        "solvers": {
-            "p": {"solver": "GAMG", "smoother": "DIC", "tolerance": 1e-9, "relTol": 0.01},
-            "pFinal": {"solver": "GAMG", "smoother": "DIC", "tolerance": 1e-7, "relTol": 0},
-            "U": {"solver": "smoothSolver", "smoother": "symGaussSeidel", "tolerance": 1e-9, "relTol": 0},
-            "UFinal": {"solver": "smoothSolver", "smoother": "symGaussSeidel", "tolerance": 1e-9, "relTol": 0},
-        },
-        "PIMPLE": {"nOuterCorrectors": 1, "nCorrectors": 3, "nNonOrthogonalCorrectors": 0,
-                   "momentumPredictor": True, "pRefCell": 0, "pRefValue": 0},
-    })
-    write_dict(case / "system" / "decomposeParDict", {
-        "numberOfSubdomains": 2, "method": "simple",
-        "coeffs": {"n": [1, 2, 1]},
-    }, comment=DECOMPOSITION_NOTE)
+def template_values(params: RiserParameters) -> dict[str, Any]:
+    """What goes into each @name@ of templates/riser for ``params``."""
+    box = params.box
+    fluctuation = (params.fluctuation_velocity if params.fluctuation_velocity is not None
+                   else 0.1 * params.terminal_velocity)
+    forces: dict[str, Any] = {name: None for name in params.forces}
+    if params.particle_stress is not None:
+        forces["particleStress"] = {"particleStressModel": dict(params.particle_stress)}
+    collisions = params.collision_model
+    return {
+        # system/controlDict
+        "endTime": params.end_time, "deltaT": params.delta_t, "writeInterval": params.write_interval,
+        "maxCo": params.max_co, "maxCollisionProbability": params.max_collision_probability,
+        "maxDeltaT": params.max_delta_t,
+        # system/blockMeshDict
+        "thickness": box.dx, "width": params.width, "height": params.height, "ny": params.ny, "nz": params.nz,
+        # constant/gasProperties
+        "rhoGas": params.gas_density, "muGas": params.gas_viscosity,
+        "superficialVelocity": params.superficial_velocity,
+        # constant/initialCloudProperties
+        "solidFraction": params.solid_fraction, "parcels": params.parcels, "diameter": params.diameter,
+        "arrangement": params.arrangement, "meanVelocityZ": params.mean_particle_velocity,
+        "fluctuationVelocity": fluctuation, "seed": params.seed,
+        # 0/U
+        "Uz": params.superficial_velocity / (1 - params.solid_fraction),
+        # constant/cloudProperties
+        "cloudMaxCo": params.cloud_max_co, "rho0": params.particle_density,
+        "particleForces": dictionary_block(forces, 8),
+        "stochasticCollisionModel": collisions,
+        "collisionCoeffs": "" if collisions == "none" else _COLLISION_COEFFS.format(
+            model=collisions, e=params.restitution, muF=params.friction, seed=params.seed),
+        "torqueModel": params.torque_model,
+        "torqueCoeffs": "" if params.torque_model == "none" else f"\n    {params.torque_model}Coeffs\n    {{\n    }}\n",
+    }
 
 
-#: Written at the top of the case's decomposeParDict
-DECOMPOSITION_NOTE = """\
-Debian's libscotchDecomp is a stub (its serial scotch is not packaged):
-use method simple.  The split (1 N 1) cuts across y, where the parcels
-move slowly, so few cross a processor face per step.  Any split works,
-also (1 1 N) across the z cyclic: the mean driving pressure gradient is a
-volume force with global sums, not a jump on the cyclic, so no cut loses
-it (tests/test_riser.py runs both against the serial case).
-    decomposePar
-    mpirun -np N dsmcParcelFoam -parallel > log.dsmcParcelFoam
-    reconstructPar"""
+_COLLISION_COEFFS = """
+    {model}Coeffs
+    {{
+        // Coefficient of restitution (Eq. 9)
+        e               {e};
+
+        // Coefficient of Coulomb friction (Eq. 10-13)
+        muF             {muF};
+
+        // Random seed of the pair selection; its state is written with
+        // each time, so a restart continues the same sequence
+        seed            {seed};
+    }}
+"""
 
 
-def _json(params: RiserParameters) -> str:
-    import json
-
-    data: dict[str, Any] = asdict(params)
-    data["terminal_velocity"] = params.terminal_velocity
-    data["particles_per_parcel"] = params.particles_per_parcel
-    return json.dumps(data, indent=2)
+def read_riser_parameters(case_dir: str | Path) -> RiserParameters:
+    """The parameters of a riser case, read back from its dictionaries (the
+    inverse of write_riser_case; the seed is the initial cloud's)."""
+    case = Path(case_dir)
+    control = FoamFile(case / "system" / "controlDict")
+    gas = FoamFile(case / "constant" / "gasProperties")
+    cloud = FoamFile(case / "constant" / "cloudProperties").as_dict()
+    initial = read_initial_cloud(case)
+    box = box_of(case)
+    sub_models = cloud["subModels"]
+    forces = dict(sub_models["particleForces"] or {})
+    stress = forces.pop("particleStress", None)
+    collisions = str(sub_models["stochasticCollisionModel"])
+    coeffs = sub_models.get(f"{collisions}Coeffs", {}) if collisions != "none" else {}
+    return RiserParameters(
+        diameter=initial.diameter, particle_density=float(cloud["constantProperties"]["rho0"]),
+        gas_density=float(gas["rhoGas"]), gas_viscosity=float(gas["muGas"]),
+        solid_fraction=initial.solid_fraction, width=box.width, height=box.height, ny=box.ny, nz=box.nz,
+        parcels=initial.parcels, superficial_velocity=float(gas["superficialVelocity"]),
+        restitution=float(coeffs.get("e", RiserParameters.restitution)),
+        friction=float(coeffs.get("muF", RiserParameters.friction)),
+        mean_particle_velocity=initial.mean_velocity[2], fluctuation_velocity=initial.fluctuation_velocity,
+        end_time=float(control["endTime"]), write_interval=float(control["writeInterval"]),
+        delta_t=float(control["deltaT"]), max_delta_t=float(control["maxDeltaT"]), max_co=float(control["maxCo"]),
+        max_collision_probability=float(control["maxCollisionProbability"]),
+        cloud_max_co=float(cloud["solution"]["maxCo"]), seed=initial.seed, arrangement=initial.arrangement,
+        forces=tuple(forces), particle_stress=None if stress is None else dict(stress["particleStressModel"]),
+        torque_model=str(sub_models["torqueModel"]), collision_model=collisions,
+    )

@@ -13,10 +13,11 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import statistics
 import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -98,17 +99,36 @@ def estimated_cost(spec: RunSpec) -> float:
 
 
 @dataclass
-class _Clock:
-    """Wall time per unit of estimated cost, from what has run (finished runs, then the running ones)."""
+class _Forecast:
+    """The matrix's time left.  A run not started costs its estimated_cost
+    times the wall time per unit cost measured on the finished runs of its
+    particle size (of all finished runs while its size has none; of the
+    running runs while none has finished); a running run costs what its own
+    pace says is left; the sum is shared among the jobs.  The cost model
+    alone misses the particle size's share by up to 4 times (the collision
+    rate of clustered cells), the measured rates do not."""
 
-    total: float
-    done: float = 0.0
-    spent: float = 0.0
+    cost: dict[str, float]
+    size: dict[str, float]
+    jobs: int
+    rates: dict[str, float] = field(default_factory=dict)
 
-    def left(self, running: float = 0.0, running_wall: float = 0.0) -> float:
-        cost = self.done + running
-        wall = self.spent + running_wall
-        return (self.total - cost) * wall / cost if cost > 0 and wall > 0 else math.nan
+    def finished(self, name: str, wall: float) -> None:
+        if wall > 0:
+            self.rates[name] = wall / self.cost[name]
+
+    def left(self, waiting: Sequence[str], running: Sequence[Progress]) -> float:
+        rates = dict(self.rates)
+        if not rates:
+            rates = {p.name: p.wall / (self.cost[p.name] * p.fraction) for p in running
+                     if p.fraction > 0.02 and p.start_time == 0 and p.wall > 0}
+
+        def rate(name: str) -> float:
+            alike = [r for n, r in rates.items() if self.size[n] == self.size[name]] or list(rates.values())
+            return statistics.median(alike) if alike else math.nan
+
+        serial = sum(self.cost[n] * rate(n) for n in waiting) + sum(p.left for p in running)
+        return serial / self.jobs
 
 
 def _minutes(seconds: float) -> str:
@@ -151,24 +171,26 @@ def run_matrix(
     # one at a time: cheapest first, so results come early; several at once: dearest first,
     # so the long runs do not end alone (longest-processing-time-first scheduling)
     todo.sort(key=estimated_cost, reverse=jobs > 1 and not cheapest_first)
-    clock = _Clock(total=sum(estimated_cost(s) for s in specs),
-                   done=sum(estimated_cost(s) for s in specs if s.name in records),
-                   spent=sum(r.get("wall_time", 0.0) for r in records.values()))
+    cost = {s.name: estimated_cost(s) for s in specs}
+    forecast = _Forecast(cost, {s.name: s.params.diameter for s in specs}, jobs)
+    for name, record in records.items():
+        forecast.finished(name, record.get("wall_time", 0.0))
     say(f"{study}: {len(specs)} runs, {len(records)} finished, {len(todo)} to run "
         f"({ranks} rank{'s' if ranks > 1 else ''} each, {jobs} at a time)")
     lock = threading.Lock()
     running: dict[str, Progress] = {}
-    cost = {s.name: estimated_cost(s) for s in specs}
+
+    def matrix_left() -> str:
+        waiting = [s.name for s in todo if s.name not in records and s.name not in running]
+        return _minutes(forecast.left(waiting, list(running.values())))
 
     def report(progress: Progress) -> None:
         with lock:
             running[progress.name] = progress
             fraction = min(max(progress.fraction, 0.0), 1.0)
-            part = sum(cost[p.name] * min(max(p.fraction, 0.0), 1.0) for p in running.values())
-            left_all = clock.left(part, sum(p.wall for p in running.values()) / jobs)
             say(f"{study}: [{len(records)}/{len(specs)} done] {progress.name}: t = {progress.simulated:.4g} of "
                 f"{progress.end_time:g} s ({100 * fraction:.0f}%), {_minutes(progress.wall)} so far, "
-                f"about {_minutes(progress.left)} left; the matrix about {_minutes(left_all)} left")
+                f"about {_minutes(progress.left)} left; the matrix about {matrix_left()} left")
 
     def one(spec: RunSpec) -> None:
         record = execute_run(runs / spec.name, spec, ranks, on_progress=report,
@@ -176,10 +198,9 @@ def run_matrix(
         with lock:
             running.pop(spec.name, None)
             records[spec.name] = record
-            clock.done += cost[spec.name]
-            clock.spent += record.get("wall_time", 0.0)
+            forecast.finished(spec.name, record.get("wall_time", 0.0))
             say(f"{study}: [{len(records)}/{len(specs)} done] {spec.name} finished in "
-                f"{_minutes(record.get('wall_time', math.nan))}; the matrix about {_minutes(clock.left())} left")
+                f"{_minutes(record.get('wall_time', math.nan))}; the matrix about {matrix_left()} left")
         if on_finished is not None:
             on_finished(spec, record)
 
