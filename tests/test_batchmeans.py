@@ -73,6 +73,31 @@ def test_batch_means_interval_covers_the_mean_at_its_nominal_rate(ar1_series):
     assert lag1 == pytest.approx(-0.1, abs=0.05)
 
 
+@pytest.mark.parametrize("batches_per_correlation_time, plain_at_most, widened_at_least", [
+    (1.0, 0.82, 0.84),  # measured 0.77 plain, 0.89 widened (the scatter of 400 series: 0.02)
+    (0.5, 0.68, 0.77),  # measured 0.61 and 0.82
+])
+def test_correlated_batches_widen_the_interval(batches_per_correlation_time, plain_at_most, widened_at_least):
+    """Batches no longer than the correlation time (2,000 samples in 10
+    batches, AR(1) of correlation time 200 and 400 samples): the plain
+    Student-t interval covers the mean far less often than 95 %; widened by
+    the batches' lag-1 correlation it covers it more often, still below 95 %
+    (so the README calls such intervals optimistic)."""
+    n, b = 2000, 10
+    tau = n / b / batches_per_correlation_time
+    series = TRUE_MEAN + ar1(np.random.default_rng(7), SERIES, n, math.exp(-1 / tau), burn_in=int(20 * tau))
+    t = np.arange(n, dtype=float)
+    results = [batch_mean(t, x, b) for x in series]
+    widened = np.mean([abs(r.mean - TRUE_MEAN) <= r.half_width for r in results])
+    plain = np.mean([abs(r.mean - TRUE_MEAN) <= batch_mean(t, x, b, widen=False).half_width
+                     for r, x in zip(results, series)])
+    report(f"batch-means coverage, correlation time {1 / batches_per_correlation_time:g} batches", 0.95 - widened,
+           0.0, plain=plain, widened=widened)
+    assert plain <= plain_at_most
+    assert widened >= widened_at_least and widened > plain + 0.05
+    assert widened < 0.95 - COVERAGE_TOLERANCE
+
+
 def test_lag1_flags_batches_shorter_than_the_correlation(ar1_series):
     # 1000 batches of 20 samples, about one correlation time each: successive batch averages
     # share the correlated stretch across their boundary (a measured mean of 0.3), well above

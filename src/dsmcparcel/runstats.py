@@ -259,7 +259,7 @@ def _compact_series(riser: dict[str, np.ndarray], ts: np.ndarray, degree: np.nda
 
 
 #: Raised when what a run's analysis holds changes, so cached analyses are redone
-ANALYSIS_VERSION = 4
+ANALYSIS_VERSION = 5  # 5: intervals widened for correlated batches (batchmeans)
 
 
 def analyse_finished_run(spec: RunSpec, case: Path, cache: Path,

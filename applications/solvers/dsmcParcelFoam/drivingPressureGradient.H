@@ -36,6 +36,7 @@ License
     );
 
     drivingGradient += dG;
+    previousDrivingCorrection = drivingCorrection;
     drivingCorrection = mag(dG.value());
 
     Uc -= (rAUc*dG)*flowDirection;

@@ -78,7 +78,13 @@ int main(int argc, char *argv[])
     #include "checkCase.H"
 
     word deltaTLimit("fixed");
-    scalar drivingCorrection = GREAT;   // |dG| of the last corrector
+    // |dG| of the last two correctors: the gradient has settled when both
+    // are below the tolerance.  One alone can be small by chance where the
+    // correction changes sign between correctors: at 50 m/s that stopped
+    // the correctors early in 2 steps of 3159, and the phases' momentum
+    // balanced only to 4e-3 of the weight in them (issue 16's map)
+    scalar drivingCorrection = GREAT;
+    scalar previousDrivingCorrection = GREAT;
     label extraCorrectors = 0;          // beyond nCorrectors, over the run
     autoPtr<OFstream> riserFile;
     clockTime wallClock;
@@ -143,7 +149,8 @@ int main(int argc, char *argv[])
                     label extra = 0;
                     extra < maxExtraCorrectors
                  && drivingGradientTolerance > 0
-                 && drivingCorrection > drivingGradientTolerance*weightGradient;
+                 && max(drivingCorrection, previousDrivingCorrection)
+                  > drivingGradientTolerance*weightGradient;
                     ++extra
                 )
                 {

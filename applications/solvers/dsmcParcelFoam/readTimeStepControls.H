@@ -29,7 +29,7 @@ License
 //   drivingGradientTolerance    further PISO correctors (beyond
 //                               fvSolution's nCorrectors, at most
 //                               maxExtraCorrectors) until the driving
-//                               gradient's last correction is below this
+//                               gradient's last two corrections are below this
 //                               fraction of the mixture's weight
 //                               (readCouplingLimits.H): unsettled, the momentum the
 //                               phases exchange and the driving force do not
