@@ -26,10 +26,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "src"))
 
-from dsmc_common import GasSpec, haff_tau, haff_temperature, run_segments, write_gas_case  # noqa: E402
+from dsmcparcel.granular import GasSpec, haff_tau, haff_temperature, run_segments, write_gas_case  # noqa: E402
 from dsmcparcel.series import read_collision_series  # noqa: E402
 
 EDGES = [0, 0.5, 1, 1.5, 2, 3, 4, 5.5, 7.5, 10]

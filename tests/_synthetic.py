@@ -3,13 +3,12 @@ and real OpenFOAM case directories written in OpenFOAM's own ASCII format."""
 
 from __future__ import annotations
 
-import os
-import shutil
-import subprocess
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
 import numpy as np
+
+from dsmcparcel.mesh import run_block_mesh
 
 Cell = tuple[int, int]  # (iz, iy) before wrapping
 
@@ -139,14 +138,7 @@ def write_mesh(case: Path, ny: int, nz: int, width: float, height: float, thickn
         "  top    { type cyclic; neighbourPatch bottom; faces ((4 5 6 7)); }\n"
         ");\n"
     )
-    env = dict(os.environ)
-    env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
-    run = subprocess.run(
-        [shutil.which("blockMesh") or "blockMesh", "-case", str(case)],
-        capture_output=True, text=True, env=env, check=False,
-    )
-    if run.returncode != 0:
-        raise RuntimeError(f"blockMesh failed:\n{run.stdout}\n{run.stderr}")
+    run_block_mesh(case)
 
 
 def _values(values: np.ndarray) -> str:

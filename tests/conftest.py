@@ -5,9 +5,6 @@ from __future__ import annotations
 
 import hashlib
 import shutil
-import subprocess
-import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -15,44 +12,21 @@ import pytest
 from foamlib import FoamFieldFile
 
 from dsmcparcel.balance import mixture_weight, momentum_residual
-from dsmcparcel.openfoam import PROJECT_DIR, foam_env
-
-
-@dataclass
-class RunResult:
-    """A finished OpenFOAM run: its log and the wall time it took."""
-
-    returncode: int
-    log: str
-    wall_time: float
-
-
-def foam_command(case: Path, args: tuple[str, ...], parallel: int = 0) -> list[str]:
-    """The command line of application ``args[0]`` on ``case``, under
-    mpirun with -parallel when ``parallel`` > 1."""
-    command = [args[0], "-case", str(case), *args[1:]]
-    if parallel > 1:
-        command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(parallel),
-                   *command, "-parallel"]
-    return command
+from dsmcparcel.openfoam import PROJECT_DIR, FoamRun, run_application
 
 
 def run_foam(case: Path, *args: str, timeout: float = 600, check: bool = True,
-             parallel: int = 0) -> RunResult:
-    """Run an OpenFOAM application (Debian's or the project's) on ``case``.
+             parallel: int = 0) -> FoamRun:
+    """Run an OpenFOAM application (Debian's or the project's) on ``case``
+    (dsmcparcel.openfoam.run_application; the log in ``case/log.<application>``).
 
     ``args[0]`` is the application.  With ``parallel`` > 1 it runs under
-    mpirun with -parallel.  The log is kept in ``case/log.<application>``.
+    mpirun with -parallel.  A failure fails the test with the log's end.
     """
-    command = foam_command(case, args, parallel)
-    start = time.perf_counter()
-    result = subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=foam_env())
-    wall = time.perf_counter() - start
-    log = result.stdout + result.stderr
-    (case / f"log.{Path(args[0]).name}").write_text(log)
+    result = run_application(case, *args, ranks=max(parallel, 1), timeout=timeout, check=False)
     if check and result.returncode != 0:
-        raise AssertionError(f"{' '.join(command)} failed ({result.returncode}):\n{log[-4000:]}")
-    return RunResult(result.returncode, log, wall)
+        raise AssertionError(f"{' '.join(result.command)} failed ({result.returncode}):\n{result.log[-4000:]}")
+    return result
 
 
 @pytest.fixture

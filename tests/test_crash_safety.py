@@ -21,7 +21,8 @@ import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from conftest import foam_command, read_lagrangian, run_foam, short_riser, tree_digest
+from conftest import read_lagrangian, run_foam, short_riser, tree_digest
+from dsmcparcel.openfoam import foam_command
 from dsmcparcel.openfoam import foam_env
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
 from dsmcparcel.series import read_riser_series

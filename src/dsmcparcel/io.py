@@ -30,7 +30,6 @@ import contextlib
 import math
 import os
 import shutil
-import subprocess
 import tempfile
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
@@ -42,6 +41,7 @@ import pyvista as pv
 import vtk
 from foamlib import FoamCase, FoamFieldFile, FoamFile
 
+from .openfoam import foam_env, run_application
 from .writes import split_times
 
 __all__ = [
@@ -500,23 +500,18 @@ class Case:
     def _positions_foam_to_vtk(self, tname: str) -> np.ndarray:
         """Positions through foamToVTK, in a throw-away case of symbolic links."""
         path = self.cloud_dir(tname) / "coordinates"
-        executable = shutil.which("foamToVTK")
-        if executable is None:
+        if shutil.which("foamToVTK", path=foam_env()["PATH"]) is None:
             raise CaseError(path, "cloud has no 'positions' file and foamToVTK is not on PATH", field="positions")
-        env = dict(os.environ)
-        env.setdefault("WM_PROJECT_DIR", "/usr/share/openfoam")
         with tempfile.TemporaryDirectory(prefix="dsmcparcel-") as scratch:
             shadow = Path(scratch) / self.name
             shadow.mkdir()
             for entry in ("system", "constant", tname):
                 (shadow / entry).symlink_to(self.path / entry)
-            run = subprocess.run(
-                [executable, "-case", str(shadow), "-time", tname, "-no-internal", "-no-boundary"],
-                capture_output=True, text=True, env=env, check=False,
-            )  # fmt: skip
+            run = run_application(shadow, "foamToVTK", "-time", tname, "-no-internal", "-no-boundary",
+                                  log=Path(scratch) / "log.foamToVTK", check=False)
             outputs = sorted((shadow / "VTK" / "lagrangian" / self.cloud).glob("*.vtp"))
             if run.returncode != 0 or not outputs:
-                lines = [line.strip() for line in (run.stdout + run.stderr).splitlines() if line.strip()]
+                lines = [line.strip() for line in run.log.splitlines() if line.strip()]
                 reason = lines[-1] if lines else f"exit code {run.returncode}"
                 raise CaseError(path, f"foamToVTK failed: {reason}", field="positions")
             return np.asarray(pv.read(outputs[-1]).points, dtype=np.float64)

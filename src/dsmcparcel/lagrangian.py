@@ -137,10 +137,9 @@ def convert_to_coordinates(case_dir: str | Path, time_name: str = "0", cloud_nam
     and dictionaries linked): the gas fields beside the cloud, a committed
     case's commented 0/U and 0/p, stay as they are."""
     import shutil
-    import subprocess
     import tempfile
 
-    from .openfoam import foam_env
+    from .openfoam import FoamError, run_application
 
     case = Path(case_dir)
     log = case / "log.foamFormatConvert"
@@ -152,15 +151,11 @@ def convert_to_coordinates(case_dir: str | Path, time_name: str = "0", cloud_nam
         for part in moved:
             (scratch / part).parent.mkdir(parents=True, exist_ok=True)
             shutil.move(case / part, scratch / part)
-        with log.open("w") as out:
-            result = subprocess.run(
-                ["foamFormatConvert", "-case", str(scratch), "-time", time_name],
-                stdout=out, stderr=subprocess.STDOUT, env=foam_env(),
-            )
+        result = run_application(scratch, "foamFormatConvert", "-time", time_name, log=log, check=False)
         for part in moved:
             shutil.move(scratch / part, case / part)
     if result.returncode != 0:
-        raise RuntimeError(f"foamFormatConvert failed for {case}: see {log}")
+        raise FoamError(f"foamFormatConvert failed for {case}: see {log}")
     folder = case / time_name / "lagrangian" / cloud_name
     count = _parcel_count(case / time_name / "uniform" / "lagrangian" / cloud_name / "cloudProperties")
     location = f"{time_name}/lagrangian/{cloud_name}"

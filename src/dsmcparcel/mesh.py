@@ -8,14 +8,13 @@ so the cell holding a point follows from its (y, z) indices.
 
 from __future__ import annotations
 
-import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .casetemplate import TEMPLATE, render
-from .openfoam import foam_env
+from .openfoam import run_application
 
 
 @dataclass(frozen=True)
@@ -83,9 +82,4 @@ class PeriodicBox:
 
 def run_block_mesh(case_dir: str | Path) -> None:
     """blockMesh on the case's system/blockMeshDict (log in log.blockMesh)."""
-    case = Path(case_dir)
-    log = case / "log.blockMesh"
-    with log.open("w") as out:
-        result = subprocess.run(["blockMesh", "-case", str(case)], stdout=out, stderr=subprocess.STDOUT, env=foam_env())
-    if result.returncode != 0:
-        raise RuntimeError(f"blockMesh failed for {case}: see {log}")
+    run_application(Path(case_dir), "blockMesh")

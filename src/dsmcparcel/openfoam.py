@@ -1,10 +1,16 @@
-"""Running OpenFOAM (Debian's v1912 binaries and the project's own)."""
+"""Running OpenFOAM (Debian's v1912 binaries and the project's own): the one
+place that builds an application's command line, serial or under mpirun,
+and launches it, for the package, the tests, the studies and the benchmark."""
 
 from __future__ import annotations
 
 import os
 import subprocess
+import time
+from dataclasses import dataclass
 from pathlib import Path
+
+__all__ = ["FoamError", "FoamRun", "PROJECT_DIR", "foam_command", "foam_env", "foam_process", "run_application"]
 
 PROJECT_DIR = Path(__file__).resolve().parents[2]
 
@@ -25,11 +31,52 @@ def foam_env() -> dict[str, str]:
     return env
 
 
-def foam_process(case: Path, args: list[str], log: Path, ranks: int = 1) -> subprocess.Popen[bytes]:
-    """Start OpenFOAM application ``args[0]`` on ``case`` with its output in ``log``;
-    under mpirun with -parallel on more than one rank."""
+def foam_command(case: Path, args: list[str] | tuple[str, ...], ranks: int = 1) -> list[str]:
+    """The command line of application ``args[0]`` on ``case``; under mpirun
+    with -parallel on more than one rank (as root, and on more ranks than
+    cores where a test asks for it)."""
     command = [args[0], "-case", str(case), *args[1:]]
     if ranks > 1:
-        command = ["mpirun", "--allow-run-as-root", "-np", str(ranks), *command, "-parallel"]
+        command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), *command, "-parallel"]
+    return command
+
+
+def foam_process(case: Path, args: list[str] | tuple[str, ...], log: Path, ranks: int = 1) -> subprocess.Popen[bytes]:
+    """Start application ``args[0]`` on ``case`` with its output in ``log``."""
     with log.open("wb") as out:  # the child keeps its own copy of the descriptor
-        return subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT, env=foam_env())
+        return subprocess.Popen(foam_command(case, args, ranks), stdout=out, stderr=subprocess.STDOUT,
+                                env=foam_env())
+
+
+class FoamError(RuntimeError):
+    """An application that exited non-zero; the message names it, the case and its log's end."""
+
+
+@dataclass(frozen=True)
+class FoamRun:
+    command: list[str]
+    returncode: int
+    log: str
+    wall_time: float
+
+
+def run_application(case: Path, *args: str, ranks: int = 1, log: Path | None = None,
+                    timeout: float | None = None, check: bool = True) -> FoamRun:
+    """Run application ``args[0]`` on ``case`` to its end, its output in ``log``
+    (``case/log.<application>`` by default); with ``check`` a non-zero exit
+    raises FoamError with the log's last lines."""
+    case = Path(case)
+    log = log if log is not None else case / f"log.{Path(args[0]).name}"
+    start = time.perf_counter()
+    process = foam_process(case, args, log, ranks)
+    try:
+        process.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.wait()
+        raise
+    run = FoamRun(foam_command(case, args, ranks), process.returncode, log.read_text(errors="replace"),
+                  time.perf_counter() - start)
+    if check and run.returncode != 0:
+        raise FoamError(f"{' '.join(run.command)} failed ({run.returncode}), see {log}:\n{run.log[-4000:]}")
+    return run

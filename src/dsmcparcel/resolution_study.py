@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 from .openfoam import PROJECT_DIR
 from .resolution import AXES, DEFAULT_VALUES, STUDY, study_specs

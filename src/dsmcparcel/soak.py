@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 from foamlib import FoamFile
 
-from .openfoam import PROJECT_DIR, foam_process
+from .openfoam import PROJECT_DIR, foam_process, run_application
 from .report import json_safe
 from .riser import SEED_FORCES, RiserParameters, write_riser_case
 from .runs import project_commit
@@ -196,7 +196,7 @@ def main(argv: list[str] | None = None) -> int:
         with FoamFile(case / "system" / "decomposeParDict") as decompose:
             decompose["numberOfSubdomains"] = args.ranks
             decompose["coeffs"] = {"n": [1, args.ranks, 1]}
-        if foam_process(case, ["decomposePar"], case / "log.decomposePar").wait() != 0:
+        if run_application(case, "decomposePar", check=False).returncode != 0:
             print(f"{case}: decomposePar failed; see {case / 'log.decomposePar'}", file=sys.stderr)
             return 1
     print(f"soak: {args.steps} steps of {params.parcels} parcels on {params.ny}x{params.nz} cells, "

@@ -27,7 +27,6 @@ import json
 import math
 import shutil
 import sys
-import time
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -37,7 +36,7 @@ import numpy as np
 from foamlib import FoamFile
 
 from .balance import series_residual
-from .openfoam import PROJECT_DIR, foam_process
+from .openfoam import PROJECT_DIR, run_application
 from .report import json_safe
 from .riser import SEED_FORCES, RiserParameters, write_riser_case
 from .runs import project_commit
@@ -142,11 +141,8 @@ def run_corner(corner: Corner, runs: Path) -> dict[str, Any]:
         with FoamFile(case / "constant" / "cloudProperties") as cloud:
             for key, value in corner.source_schemes.items():
                 cloud["solution", "sourceTerms", "schemes", key] = value
-    log = case / "log.dsmcParcelFoam"
-    start = time.monotonic()
-    code = foam_process(case, ["dsmcParcelFoam"], log).wait()
-    wall = time.monotonic() - start
-    text = log.read_text(errors="replace")
+    run = run_application(case, "dsmcParcelFoam", check=False)
+    code, wall, text = run.returncode, run.wall_time, run.log
     row.update(end_time=params.end_time, wall_time=wall, exit_code=code,
                tau_p=params.particle_density * params.diameter**2 / (18 * params.gas_viscosity))
     try:
