@@ -30,10 +30,11 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "tests"))
+sys.path.insert(0, str(HERE.parent / "src"))
 
-from test_cloud_forces import (  # noqa: E402  (the tests' independent reference formulas)
+from dsmcparcel.cloudcase import (  # noqa: E402  (the single-particle references and the cloud run)
     FORCES_FALL,
+    CloudSettings,
     buoyant_gravity,
     cloud_wall_time,
     drag_rate,
@@ -41,10 +42,9 @@ from test_cloud_forces import (  # noqa: E402  (the tests' independent reference
     parcel_field,
     parcel_positions,
     run_cloud,
-    terminal_velocity,
     written_times,
 )
-from dsmcparcel.cloudcase import CloudSettings  # noqa: E402
+from dsmcparcel.cloudcase import terminal_velocity_in_air as terminal_velocity  # noqa: E402
 from dsmcparcel.mesh import PeriodicBox  # noqa: E402
 
 RESULTS = HERE / "results"

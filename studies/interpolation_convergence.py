@@ -29,9 +29,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "src"))
 
-from test_gas_interpolation import D, STEPS, U0, WIDTH, settled_velocity_error  # noqa: E402
+from dsmcparcel.settling import D, STEPS, U0, WIDTH, settled_velocity_error  # noqa: E402
 
 RESULTS = ROOT / "studies" / "results"
 SCHEMES = ("cell", "cellPoint")

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from foamlib import FoamFieldFile
 
 from dsmcparcel.balance import mixture_weight, momentum_residual
+from dsmcparcel.lagrangian import read_parcel_field
 from dsmcparcel.openfoam import PROJECT_DIR, FoamRun, run_application
 
 
@@ -36,9 +36,7 @@ def foam_run():
 
 def read_lagrangian(case: Path, time_name: str, field: str, cloud: str = "cloud") -> np.ndarray:
     """A per-parcel field (scalar or vector) as a float64 array."""
-    path = case / time_name / "lagrangian" / cloud / field
-    values = FoamFieldFile(path)[None]
-    return np.asarray(values, dtype=float)
+    return read_parcel_field(case, time_name, field, cloud)
 
 
 @pytest.fixture

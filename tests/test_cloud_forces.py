@@ -24,65 +24,27 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from foamlib import FoamFile
 from scipy.integrate import solve_ivp
-from scipy.optimize import brentq
 
-from conftest import read_lagrangian, report, run_foam
-from dsmcparcel.cloudcase import CloudSettings, write_cloud_case
+from conftest import report, run_foam
+from dsmcparcel.cloudcase import (
+    FORCES_FALL, MU_GAS, RHO_GAS, RHO_PARTICLE, CloudSettings, buoyant_gravity, cloud_wall_time, drag_rate,
+    mid_plane, parcel_field, parcel_positions, run_cloud, written_times, write_cloud_case)
+from dsmcparcel.cloudcase import terminal_velocity_in_air as terminal_velocity
 from dsmcparcel.lagrangian import write_cloud
 from dsmcparcel.mesh import PeriodicBox
 
 # Seed 000, Table 1
-RHO_F = 1.205
-MU = 1.81e-5
+RHO_F = RHO_GAS
+MU = MU_GAS
 NU = MU / RHO_F
-RHO_P = 1780.0
-G = 9.81
-
-FORCES_FALL = {"MorsiAlexanderDrag": None, "weight": None, "totalPressureGradient": None}
+RHO_P = RHO_PARTICLE
 
 # --------------------------------------------------------------------------
-# Independent reference formulas
+# Independent reference formulas (drag, its terminal velocity and the
+# buoyant gravity: dsmcparcel.cloudcase, from Morsi & Alexander's table in
+# dsmcparcel.physics)
 # --------------------------------------------------------------------------
-
-#: Morsi & Alexander (1972): upper Re of the range, a1, a2, a3 (C_D = a1 + a2/Re + a3/Re^2)
-MORSI_ALEXANDER = (
-    (0.1, 0.0, 24.0, 0.0),
-    (1.0, 3.690, 22.73, 0.0903),
-    (10.0, 1.222, 29.1667, -3.8889),
-    (100.0, 0.6167, 46.50, -116.67),
-    (1000.0, 0.3644, 98.33, -2778.0),
-    (5000.0, 0.357, 148.62, -47500.0),
-    (10000.0, 0.46, -490.546, 578700.0),
-    (50000.0, 0.5191, -1662.5, 5416700.0),
-)
-
-
-def cd_re(re_p: float) -> float:
-    """C_D Re of the Morsi-Alexander correlation (24 at Re -> 0)."""
-    if re_p <= 0:
-        return 24.0
-    for upper, a1, a2, a3 in MORSI_ALEXANDER:
-        if re_p <= upper:
-            return a1 * re_p + a2 + a3 / re_p
-    raise ValueError(f"Re = {re_p} beyond the Morsi-Alexander range")
-
-
-def drag_rate(d: float, slip: float) -> float:
-    """Drag force per unit mass and unit slip velocity [1/s]:
-    (1/2 rho_f |u_R| A C_D)/m = (3/4) mu C_D Re/(rho_p d^2)."""
-    return 0.75 * MU * cd_re(RHO_F * slip * d / MU) / (RHO_P * d * d)
-
-
-def buoyant_gravity() -> float:
-    """Weight minus buoyancy (the hydrostatic pressure gradient) per unit mass."""
-    return G * (1 - RHO_F / RHO_P)
-
-
-def terminal_velocity(d: float) -> float:
-    """Drag = weight - buoyancy, solved with brentq."""
-    return brentq(lambda v: drag_rate(d, v) * v - buoyant_gravity(), 1e-9, 50.0, xtol=1e-15, rtol=1e-15)
 
 
 def particle_mass(d: float) -> float:
@@ -134,57 +96,11 @@ def spin_rate(d: float, omega: float) -> float:
 BOX = PeriodicBox(width=0.2, height=0.25, ny=8, nz=10)
 
 
-def cloud_wall_time(log: str) -> float:
-    """The cloud time loop's own wall time that dsmcCloudFoam prints."""
-    match = re.search(r"dsmcCloudFoam: wall time (\S+) s", log)
-    assert match, "dsmcCloudFoam did not print its wall time"
-    return float(match.group(1))
-
-
 def cell_centres(box: PeriodicBox) -> np.ndarray:
     """Cell centres in blockMesh order (y fastest, then z)."""
     hy, hz = box.width / box.ny, box.height / box.nz
     iy, iz = np.meshgrid(np.arange(box.ny), np.arange(box.nz))
     return np.column_stack([np.full(box.n_cells, 0.5 * box.dx), (iy.ravel() + 0.5) * hy, (iz.ravel() + 0.5) * hz])
-
-
-def run_cloud(case: Path, box: PeriodicBox, settings: CloudSettings, positions, U, d, *, omega=None,
-              end_time: float, delta_t: float, write_interval: float | None = None,
-              gas_velocity=(0.0, 0.0, 0.0), debug_switches: dict | None = None, check: bool = True):
-    """Write a dsmcCloudFoam case with these parcels and run it."""
-    write_cloud_case(case, box, settings, end_time=end_time, delta_t=delta_t,
-                     write_interval=write_interval or end_time, gas_velocity=gas_velocity)
-    if debug_switches:
-        with FoamFile(case / "system" / "controlDict") as control:
-            control["DebugSwitches"] = debug_switches
-    positions = np.asarray(positions, dtype=float).reshape(-1, 3)
-    write_cloud(case, "0", positions, box.cell_of(positions[:, 1], positions[:, 2]), U, d, RHO_P, 1.0,
-                omega=omega)
-    return run_foam(case, "dsmcCloudFoam", timeout=300, check=check)
-
-
-def written_times(case: Path) -> list[str]:
-    """The time folders holding the cloud, after 0, in order."""
-    names = [p.name for p in case.iterdir() if p.is_dir() and (p / "lagrangian" / "cloud").is_dir()]
-    return sorted((n for n in names if float(n) > 0), key=float)
-
-
-def parcel_field(case: Path, time_name: str, field: str) -> np.ndarray:
-    """A per-parcel field in origId order."""
-    order = np.argsort(read_lagrangian(case, time_name, "origId").astype(int).ravel())
-    return read_lagrangian(case, time_name, field)[order]
-
-
-def parcel_positions(case: Path, time_name: str) -> np.ndarray:
-    """Positions (the "(x y z) celli" file) in origId order."""
-    text = (case / time_name / "lagrangian" / "cloud" / "positions").read_text()
-    rows = re.findall(r"^\(([^ ()]+) ([^ ()]+) ([^ ()]+)\) -?\d+", text, flags=re.M)
-    order = np.argsort(read_lagrangian(case, time_name, "origId").astype(int).ravel())
-    return np.array(rows, dtype=float)[order]
-
-
-def mid_plane(n: int, box: PeriodicBox, y, z) -> np.ndarray:
-    return np.column_stack([np.full(n, 0.5 * box.dx), np.broadcast_to(y, (n,)), np.broadcast_to(z, (n,))])
 
 
 # --------------------------------------------------------------------------

@@ -12,7 +12,7 @@ from dsmc_common import decompose
 from dsmcparcel.cloudcase import CloudSettings, write_cloud_case
 from dsmcparcel.lagrangian import convert_to_coordinates, write_cloud
 from dsmcparcel.mesh import PeriodicBox
-from test_cloud_forces import RHO_P, mid_plane, parcel_field, run_cloud, written_times
+from dsmcparcel.cloudcase import RHO_PARTICLE as RHO_P, mid_plane, parcel_field, run_cloud, written_times
 
 BOX = PeriodicBox(width=8e-3, height=8e-3, ny=8, nz=8, thickness=1e-3)
 D = 2e-4

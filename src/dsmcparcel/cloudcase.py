@@ -1,11 +1,15 @@
 """Cases for ``dsmcCloudFoam``: the spinning cloud alone in a prescribed gas.
 
 Used by the verification tests of the forces, the torque and the DSMC
-collisions: the gas is frozen (still, uniform or sheared), one-way coupled.
+collisions and by their convergence studies: the gas is frozen (still,
+uniform or sheared), one-way coupled.  Also the single-particle references
+they compare with (drag per unit mass and slip, Table 1's terminal
+velocity), and running the cloud on given parcels and reading them back.
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping, Sequence
@@ -15,7 +19,10 @@ from foamlib import FoamFile
 from numpy.typing import ArrayLike
 
 from .foamdicts import PERIODIC_BOX_BOUNDARY, write_dict, write_vol_field
+from .lagrangian import read_parcel_field, write_cloud
 from .mesh import PeriodicBox
+from .openfoam import FoamRun, run_application
+from .physics import drag_coefficient, terminal_velocity
 
 #: Seed 000, Table 1
 RHO_GAS = 1.205
@@ -164,3 +171,80 @@ def uniform_parcels(box: PeriodicBox, n: int, rng: np.random.Generator) -> tuple
     z = rng.uniform(0, box.height, n)
     x = np.full(n, 0.5 * box.dx)
     return np.column_stack([x, y, z]), box.cell_of(y, z)
+
+
+# ----- single-particle references (Table 1's gas and particles) ----------------
+
+G = 9.81
+
+#: The forces of a particle falling through the gas (Eq. 3-4 without the lifts)
+FORCES_FALL = {"MorsiAlexanderDrag": None, "weight": None, "totalPressureGradient": None}
+
+
+def drag_rate(d: float, slip: float) -> float:
+    """Drag force per unit mass and unit slip velocity [1/s]:
+    (1/2 rho_f |u_R| A C_D)/m = (3/4) mu C_D Re/(rho_p d^2) (Eq. 4)."""
+    reynolds = RHO_GAS * slip * d / MU_GAS
+    cd_re = 24.0 if reynolds <= 0 else drag_coefficient(reynolds) * reynolds
+    return 0.75 * MU_GAS * cd_re / (RHO_PARTICLE * d * d)
+
+
+def buoyant_gravity() -> float:
+    """Weight minus buoyancy (the hydrostatic pressure gradient) per unit mass."""
+    return G * (1 - RHO_GAS / RHO_PARTICLE)
+
+
+def terminal_velocity_in_air(d: float) -> float:
+    """Table 1's terminal velocity of a particle of diameter ``d``."""
+    return terminal_velocity(d, RHO_PARTICLE, RHO_GAS, MU_GAS, G)
+
+
+# ----- running the cloud on given parcels ----------------------------------------
+
+
+def cloud_wall_time(log: str) -> float:
+    """The cloud time loop's own wall time that dsmcCloudFoam prints."""
+    match = re.search(r"dsmcCloudFoam: wall time (\S+) s", log)
+    if not match:
+        raise ValueError("dsmcCloudFoam did not print its wall time")
+    return float(match.group(1))
+
+
+def run_cloud(case: Path, box: PeriodicBox, settings: CloudSettings, positions: ArrayLike, U: ArrayLike, d: float,
+              *, omega: ArrayLike | None = None, end_time: float, delta_t: float,
+              write_interval: float | None = None, gas_velocity: ArrayLike = (0.0, 0.0, 0.0),
+              debug_switches: Mapping[str, Any] | None = None, check: bool = True) -> FoamRun:
+    """Write a dsmcCloudFoam case with these parcels (one particle each) and run it."""
+    write_cloud_case(case, box, settings, end_time=end_time, delta_t=delta_t,
+                     write_interval=write_interval or end_time, gas_velocity=gas_velocity)
+    if debug_switches:
+        with FoamFile(case / "system" / "controlDict") as control:
+            control["DebugSwitches"] = dict(debug_switches)
+    points = np.asarray(positions, dtype=float).reshape(-1, 3)
+    write_cloud(case, "0", points, box.cell_of(points[:, 1], points[:, 2]), U, d, RHO_PARTICLE, 1.0, omega=omega)
+    return run_application(case, "dsmcCloudFoam", timeout=300, check=check)
+
+
+def written_times(case: Path) -> list[str]:
+    """The time folders holding the cloud, after 0, in order."""
+    names = [p.name for p in case.iterdir() if p.is_dir() and (p / "lagrangian" / "cloud").is_dir()]
+    return sorted((n for n in names if float(n) > 0), key=float)
+
+
+def parcel_field(case: Path, time_name: str, field: str) -> np.ndarray:
+    """A per-parcel field in origId order."""
+    order = np.argsort(read_parcel_field(case, time_name, "origId").astype(int).ravel())
+    return read_parcel_field(case, time_name, field)[order]
+
+
+def parcel_positions(case: Path, time_name: str) -> np.ndarray:
+    """Positions (the "(x y z) celli" file) in origId order."""
+    text = (case / time_name / "lagrangian" / "cloud" / "positions").read_text()
+    rows = re.findall(r"^\(([^ ()]+) ([^ ()]+) ([^ ()]+)\) -?\d+", text, flags=re.M)
+    order = np.argsort(read_parcel_field(case, time_name, "origId").astype(int).ravel())
+    return np.array(rows, dtype=float)[order]
+
+
+def mid_plane(n: int, box: PeriodicBox, y: ArrayLike, z: ArrayLike) -> np.ndarray:
+    """``n`` points in the box's mid-plane (x) at (y, z)."""
+    return np.column_stack([np.full(n, 0.5 * box.dx), np.broadcast_to(y, (n,)), np.broadcast_to(z, (n,))])

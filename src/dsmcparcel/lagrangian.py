@@ -167,3 +167,10 @@ def _parcel_count(uniform_properties: Path) -> int:
     from foamlib import FoamFile
 
     return int(FoamFile(uniform_properties)["processor0"]["particleCount"])
+
+
+def read_parcel_field(case: Path, time_name: str, field: str, cloud: str = "cloud") -> np.ndarray:
+    """A per-parcel field (scalar or vector) of ``time_name``, as written (float64)."""
+    from foamlib import FoamFieldFile
+
+    return np.asarray(FoamFieldFile(Path(case) / time_name / "lagrangian" / cloud / field)[None], dtype=float)
