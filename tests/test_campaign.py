@@ -38,7 +38,7 @@ from dsmcparcel.openfoam import PROJECT_DIR
 from dsmcparcel.runs import read_record
 from dsmcparcel.sweep import SweepError, run_matrix
 
-CELLS, PPC, RELAXATION_TIMES = 12, 4, 20  # 20 tau_R: V clusters in at least two batches of each run
+CELLS, PPC, RELAXATION_TIMES = 12, 4, 30  # 30 tau_R: V clusters in at least two batches of each run (20 gave one in a realisation)
 TINY = ["--sizes", "d61um,d200um", "--fractions", "0.004", "--no-grid-variants", "--no-box-variants",
         "--cells", str(CELLS),
         "--parcels-per-cell", str(PPC), "--relaxation-times", str(RELAXATION_TIMES), "--progress-interval", "600"]

@@ -19,9 +19,10 @@ from typing import Any
 
 import numpy as np
 
+from .physics import STANDARD_GRAVITY
+
 __all__ = ["STANDARD_GRAVITY", "mixture_weight", "momentum_residual", "series_residual"]
 
-STANDARD_GRAVITY = 9.81
 
 
 def mixture_weight(params: Any, g: float = STANDARD_GRAVITY) -> float:

@@ -25,7 +25,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from .physics import relaxation_distance, terminal_velocity
+from .physics import STANDARD_GRAVITY, relaxation_distance, terminal_velocity
 from .riser import PRESETS, RiserParameters
 from .runs import RunSpec
 from .sweep import SweepError, estimated_cost
@@ -53,7 +53,6 @@ REFERENCE_BOX = (0.1, 0.125)  # m, 61.3 um: half of Fig. 2's box each way
 REFERENCE_CELLS = 40
 PARCELS_PER_CELL = 12
 MAX_COLLISION_PROBABILITY = 0.2
-GRAVITY = 9.81
 
 
 @dataclass(frozen=True)
@@ -86,7 +85,7 @@ def terminal_velocity_of(size: str) -> float:
 
 def relaxation_distance_of(size: str) -> float:
     """l_R = v_t^2/g (Eq. 18-19) of a Table 1 size [m]."""
-    return relaxation_distance(terminal_velocity_of(size), GRAVITY)
+    return relaxation_distance(terminal_velocity_of(size), STANDARD_GRAVITY)
 
 
 def params_for(run: CampaignRun, relaxation_times: float, parcels_per_cell: float,
@@ -95,7 +94,7 @@ def params_for(run: CampaignRun, relaxation_times: float, parcels_per_cell: floa
     diameter, superficial = SIZES[run.size]
     scale = math.sqrt(relaxation_distance_of(run.size) / relaxation_distance_of("d61um"))
     base = PRESETS["d61um"]
-    tau_r = terminal_velocity_of(run.size) / GRAVITY
+    tau_r = terminal_velocity_of(run.size) / STANDARD_GRAVITY
     params = dataclasses.replace(
         base, diameter=diameter, superficial_velocity=superficial, solid_fraction=run.solid_fraction,
         width=round(REFERENCE_BOX[0] * scale, 4) * run.box, height=round(REFERENCE_BOX[1] * scale, 4) * run.box,

@@ -22,13 +22,13 @@ from .foamdicts import PERIODIC_BOX_BOUNDARY, write_dict, write_vol_field
 from .lagrangian import read_parcel_field, write_cloud
 from .mesh import PeriodicBox
 from .openfoam import FoamRun, run_application
-from .physics import drag_coefficient, terminal_velocity
+from .physics import STANDARD_GRAVITY, drag_coefficient, terminal_velocity
 
 #: Seed 000, Table 1
 RHO_GAS = 1.205
 MU_GAS = 1.81e-5
 RHO_PARTICLE = 1780.0
-GRAVITY = (0.0, 0.0, -9.81)
+GRAVITY = (0.0, 0.0, -STANDARD_GRAVITY)
 
 DIM_VELOCITY = (0, 1, -1, 0, 0, 0, 0)
 DIM_PRESSURE_GRADIENT = (1, -2, -2, 0, 0, 0, 0)
@@ -175,7 +175,7 @@ def uniform_parcels(box: PeriodicBox, n: int, rng: np.random.Generator) -> tuple
 
 # ----- single-particle references (Table 1's gas and particles) ----------------
 
-G = 9.81
+G = STANDARD_GRAVITY
 
 #: The forces of a particle falling through the gas (Eq. 3-4 without the lifts)
 FORCES_FALL = {"MorsiAlexanderDrag": None, "weight": None, "totalPressureGradient": None}

@@ -35,6 +35,7 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pyvista as pv
@@ -42,6 +43,7 @@ import vtk
 from foamlib import FoamCase, FoamFieldFile, FoamFile
 
 from .openfoam import foam_env, run_application
+from .physics import STANDARD_GRAVITY, relaxation_distance, terminal_velocity
 from .writes import split_times
 
 __all__ = [
@@ -49,10 +51,14 @@ __all__ = [
     "CaseError",
     "Case",
     "Grid",
+    "ParticleProperties",
     "Parcels",
     "Snapshot",
     "bin_parcels",
+    "dictionary_entry",
+    "entry_number",
     "open_case",
+    "read_particle_properties",
 ]
 
 CLOUD_NAME = "cloud"
@@ -556,6 +562,104 @@ class Case:
                     f"'{self.cloud}' (lacks {', '.join(missing)}) to derive it from",
                     field=name,
                 )
+
+
+# ----- the case's dictionaries --------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ParticleProperties:
+    """What l_R = v_t^2/g (Eq. 18-19) needs, and where it came from."""
+
+    diameter: float = math.nan
+    particle_density: float = math.nan
+    gas_density: float = math.nan
+    gas_viscosity: float = math.nan
+    gravity: float = STANDARD_GRAVITY
+    terminal_velocity: float = math.nan
+    relaxation_distance: float = math.nan
+    source: str = ""
+
+
+def _number(value: Any) -> float:
+    """A plain or dimensioned OpenFOAM entry as a float (NaN when absent)."""
+    value = getattr(value, "value", value)
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def dictionary_entry(path: Path, *keys: str) -> Any:
+    """First of ``keys`` (``a/b`` for a sub-dictionary) found in a dictionary file, else None."""
+    if not path.is_file():
+        return None
+    try:
+        dictionary = FoamFile(path)
+        for key in keys:
+            node: Any = dictionary
+            for part in key.split("/"):
+                node = node.get(part) if hasattr(node, "get") else None
+                if node is None:
+                    break
+            if node is not None:
+                return node
+    except Exception as exc:
+        raise CaseError(path, f"dictionary unreadable: {exc}") from exc
+    return None
+
+
+def read_particle_properties(
+    case: Case, diameter: float, terminal_velocity_override: float | None = None
+) -> ParticleProperties:
+    """Gravity, densities and gas viscosity from the case's dictionaries, and l_R.
+
+    Looked for, first found wins: ``constant/g`` (``value``, else 9.81);
+    particle density in ``constant/<cloud>Properties`` (``constantProperties/rho0``);
+    gas density and viscosity in ``constant/gasProperties`` (``rhoGas``, ``muGas``,
+    as the project's riser template writes them), else
+    ``constant/transportProperties`` (``rho``/``rhoInf``/``rho.<phase>``, ``mu``
+    or ``nu`` times the density). v_t is the Morsi-Alexander terminal velocity
+    of ``diameter`` (the parcels' mean); ``terminal_velocity_override`` replaces it.
+    """
+    constant = case.path / "constant"
+    g_value = dictionary_entry(constant / "g", "value")
+    gravity = float(np.linalg.norm(np.asarray(g_value, dtype=np.float64))) if g_value is not None else math.nan
+    if not gravity > 0:
+        gravity = STANDARD_GRAVITY
+    rho_p = _number(dictionary_entry(constant / f"{case.cloud}Properties", "constantProperties/rho0"))
+    rho_f = _number(dictionary_entry(constant / "gasProperties", "rhoGas"))
+    mu = _number(dictionary_entry(constant / "gasProperties", "muGas"))
+    transport = constant / "transportProperties"
+    if not (math.isfinite(rho_f) and math.isfinite(mu)) and transport.is_file():
+        phase = dictionary_entry(transport, "continuousPhaseName")
+        suffix = [f".{phase}"] if phase else []
+        rho_f = _number(dictionary_entry(transport, *[f"rho{s}" for s in suffix], "rho", "rhoInf"))
+        mu = _number(dictionary_entry(transport, *[f"mu{s}" for s in suffix], "mu"))
+        if not math.isfinite(mu):
+            mu = _number(dictionary_entry(transport, *[f"nu{s}" for s in suffix], "nu")) * rho_f
+    if terminal_velocity_override is not None:
+        v_t, source = float(terminal_velocity_override), "terminal velocity given on the command line"
+    elif all(math.isfinite(v) and v > 0 for v in (diameter, rho_p, rho_f, mu)):
+        v_t = terminal_velocity(diameter, rho_p, rho_f, mu, gravity)
+        source = "Morsi-Alexander terminal velocity of the parcels' diameter and the case's properties"
+    else:
+        v_t = math.nan
+        source = (
+            "l_R unknown: no parcel diameter, particle density (constant/cloudProperties) or gas "
+            "density and viscosity (constant/gasProperties) in the case; use --terminal-velocity"
+        )
+    return ParticleProperties(
+        diameter=diameter, particle_density=rho_p, gas_density=rho_f, gas_viscosity=mu, gravity=gravity,
+        terminal_velocity=v_t,
+        relaxation_distance=relaxation_distance(v_t, gravity) if math.isfinite(v_t) else math.nan,
+        source=source,
+    )  # fmt: skip
+
+
+def entry_number(path: Path, *keys: str) -> float:
+    """dictionary_entry as a float (NaN when absent)."""
+    return _number(dictionary_entry(path, *keys))
 
 
 def open_case(path: os.PathLike[str] | str, cloud: str = CLOUD_NAME) -> Case:

@@ -5,6 +5,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
+#: Gravity [m/s2] (Table 1's)
+STANDARD_GRAVITY = 9.81
+
 #: Morsi & Alexander (1972): upper Re of each range and (a1, a2, a3)
 _MORSI_ALEXANDER = (
     (0.1, 0.0, 24.0, 0.0),
@@ -26,7 +29,7 @@ def drag_coefficient(reynolds: float) -> float:
     raise AssertionError("unreachable")
 
 
-def terminal_velocity(d: float, rho_p: float, rho_f: float, mu: float, g: float = 9.81) -> float:
+def terminal_velocity(d: float, rho_p: float, rho_f: float, mu: float, g: float = STANDARD_GRAVITY) -> float:
     """Speed at which drag balances weight minus buoyancy."""
 
     def residual(v: float) -> float:
@@ -38,7 +41,7 @@ def terminal_velocity(d: float, rho_p: float, rho_f: float, mu: float, g: float 
 
 
 def uniform_suspension_slip(d: float, rho_p: float, rho_f: float, mu: float, alpha: float,
-                            g: float = 9.81) -> float:
+                            g: float = STANDARD_GRAVITY) -> float:
     """Slip of a uniform fluidised suspension of solid fraction ``alpha``.
 
     The mean pressure gradient carries the mixture (rho_m = alpha rho_p +
@@ -52,6 +55,11 @@ def uniform_suspension_slip(d: float, rho_p: float, rho_f: float, mu: float, alp
     return terminal_velocity(d, rho_p - rho_m + rho_f, rho_f, mu, g)
 
 
-def relaxation_distance(v_t: float, g: float = 9.81) -> float:
+def relaxation_time(v_t: float, g: float = STANDARD_GRAVITY) -> float:
+    """tau_R = v_t / g (Eq. 19)."""
+    return v_t / g
+
+
+def relaxation_distance(v_t: float, g: float = STANDARD_GRAVITY) -> float:
     """Eq. 18-19: l_R = v_t tau_R with tau_R = v_t/g."""
-    return v_t**2 / g
+    return v_t * relaxation_time(v_t, g)

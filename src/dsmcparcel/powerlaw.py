@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize, stats
 
-from .physics import terminal_velocity
+from .physics import STANDARD_GRAVITY, relaxation_distance, relaxation_time, terminal_velocity
 
 __all__ = [
     "STANDARD_GRAVITY",
@@ -34,18 +34,7 @@ __all__ = [
     "terminal_velocity",
 ]
 
-STANDARD_GRAVITY = 9.81
 ONE_SIGMA = stats.norm.cdf(1.0) - stats.norm.cdf(-1.0)  # 0.6827
-
-
-def relaxation_time(v_t: float, gravity: float = STANDARD_GRAVITY) -> float:
-    """tau_R = v_t / g (Eq. 19)."""
-    return v_t / gravity
-
-
-def relaxation_distance(v_t: float, gravity: float = STANDARD_GRAVITY) -> float:
-    """l_R = v_t tau_R = v_t^2 / g (Eq. 18-19)."""
-    return v_t * relaxation_time(v_t, gravity)
 
 
 @dataclass(frozen=True)

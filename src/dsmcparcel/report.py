@@ -18,7 +18,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from foamlib import FoamFile
 from tqdm import tqdm
 
 from . import __version__, figures
@@ -30,8 +29,8 @@ from .clusters import (
     parcel_weight_ratio,
     summarise_run,
 )
-from .io import Case, CaseError, Grid, Snapshot, open_case
-from .powerlaw import STANDARD_GRAVITY, PowerLawFit, fit_power_law_to_runs, relaxation_distance, terminal_velocity
+from .io import Case, CaseError, Grid, ParticleProperties, Snapshot, entry_number, open_case, read_particle_properties
+from .powerlaw import PowerLawFit, fit_power_law_to_runs
 from .slip import SlipSeries, slip_point, slip_series
 
 __all__ = [
@@ -60,96 +59,6 @@ class ReportOptions:
     terminal_velocities: tuple[float, ...] = ()  # m/s: none, one for all cases, or one per case
     labels: tuple[str, ...] = ()
     progress: bool | None = None  # None: a bar only on a terminal
-
-
-@dataclass(frozen=True)
-class ParticleProperties:
-    """What l_R = v_t^2/g (Eq. 18-19) needs, and where it came from."""
-
-    diameter: float = math.nan
-    particle_density: float = math.nan
-    gas_density: float = math.nan
-    gas_viscosity: float = math.nan
-    gravity: float = STANDARD_GRAVITY
-    terminal_velocity: float = math.nan
-    relaxation_distance: float = math.nan
-    source: str = ""
-
-
-def _number(value: Any) -> float:
-    """A plain or dimensioned OpenFOAM entry as a float (NaN when absent)."""
-    value = getattr(value, "value", value)
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        return math.nan
-
-
-def _entry(path: Path, *keys: str) -> Any:
-    """First of ``keys`` (``a/b`` for a sub-dictionary) found in a dictionary file, else None."""
-    if not path.is_file():
-        return None
-    try:
-        dictionary = FoamFile(path)
-        for key in keys:
-            node: Any = dictionary
-            for part in key.split("/"):
-                node = node.get(part) if hasattr(node, "get") else None
-                if node is None:
-                    break
-            if node is not None:
-                return node
-    except Exception as exc:
-        raise CaseError(path, f"dictionary unreadable: {exc}") from exc
-    return None
-
-
-def read_particle_properties(
-    case: Case, diameter: float, terminal_velocity_override: float | None = None
-) -> ParticleProperties:
-    """Gravity, densities and gas viscosity from the case's dictionaries, and l_R.
-
-    Looked for, first found wins: ``constant/g`` (``value``, else 9.81);
-    particle density in ``constant/<cloud>Properties`` (``constantProperties/rho0``);
-    gas density and viscosity in ``constant/gasProperties`` (``rhoGas``, ``muGas``,
-    as the project's riser template writes them), else
-    ``constant/transportProperties`` (``rho``/``rhoInf``/``rho.<phase>``, ``mu``
-    or ``nu`` times the density). v_t is the Morsi-Alexander terminal velocity
-    of ``diameter`` (the parcels' mean); ``terminal_velocity_override`` replaces it.
-    """
-    constant = case.path / "constant"
-    g_value = _entry(constant / "g", "value")
-    gravity = float(np.linalg.norm(np.asarray(g_value, dtype=np.float64))) if g_value is not None else math.nan
-    if not gravity > 0:
-        gravity = STANDARD_GRAVITY
-    rho_p = _number(_entry(constant / f"{case.cloud}Properties", "constantProperties/rho0"))
-    rho_f = _number(_entry(constant / "gasProperties", "rhoGas"))
-    mu = _number(_entry(constant / "gasProperties", "muGas"))
-    transport = constant / "transportProperties"
-    if not (math.isfinite(rho_f) and math.isfinite(mu)) and transport.is_file():
-        phase = _entry(transport, "continuousPhaseName")
-        suffix = [f".{phase}"] if phase else []
-        rho_f = _number(_entry(transport, *[f"rho{s}" for s in suffix], "rho", "rhoInf"))
-        mu = _number(_entry(transport, *[f"mu{s}" for s in suffix], "mu"))
-        if not math.isfinite(mu):
-            mu = _number(_entry(transport, *[f"nu{s}" for s in suffix], "nu")) * rho_f
-    if terminal_velocity_override is not None:
-        v_t, source = float(terminal_velocity_override), "terminal velocity given on the command line"
-    elif all(math.isfinite(v) and v > 0 for v in (diameter, rho_p, rho_f, mu)):
-        v_t = terminal_velocity(diameter, rho_p, rho_f, mu, gravity)
-        source = "Morsi-Alexander terminal velocity of the parcels' diameter and the case's properties"
-    else:
-        v_t = math.nan
-        source = (
-            "l_R unknown: no parcel diameter, particle density (constant/cloudProperties) or gas "
-            "density and viscosity (constant/gasProperties) in the case; use --terminal-velocity"
-        )
-    return ParticleProperties(
-        diameter=diameter, particle_density=rho_p, gas_density=rho_f, gas_viscosity=mu, gravity=gravity,
-        terminal_velocity=v_t,
-        relaxation_distance=relaxation_distance(v_t, gravity) if math.isfinite(v_t) else math.nan,
-        source=source,
-    )  # fmt: skip
 
 
 @dataclass
@@ -221,7 +130,7 @@ def analyse_case(
 
     # dsmcParcelFoam clips the void fraction at alphacMin where parcels pack
     # a cell beyond it: there the maps and clusters show the clipped value
-    alphac_min = _number(_entry(case.path / "constant" / "gasProperties", "alphacMin"))
+    alphac_min = entry_number(case.path / "constant" / "gasProperties", "alphacMin")
     clipped_per_time: list[int] = []
 
     map_times = set(_evenly_spaced(times, options.n_maps))

@@ -32,7 +32,7 @@ import pyvista as pv
 from . import series
 from .batchmeans import batch_mean, mean_of_batches, mser_start, steadiness
 from .clusters import ClusterOptions, analyse_snapshot
-from .physics import terminal_velocity
+from .physics import STANDARD_GRAVITY, terminal_velocity
 from .report import json_safe
 from .runs import SNAPSHOT_DIR, RunSpec, read_record
 
@@ -157,7 +157,7 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
     riser = read_riser_series(case)
     t = riser["time"]
     v_t = terminal_velocity(params.diameter, params.particle_density, params.gas_density, params.gas_viscosity)
-    tau_r = v_t / 9.81
+    tau_r = v_t / STANDARD_GRAVITY
     mser = max(mser_start(t, riser["normalisedVariance"]), mser_start(t, riser["slip"]))
     if t_start is None:
         # the transient ends where both the variance and the slip have settled, and not before

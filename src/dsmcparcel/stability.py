@@ -37,6 +37,7 @@ from foamlib import FoamFile
 
 from .balance import series_residual
 from .openfoam import PROJECT_DIR, run_application
+from .physics import STANDARD_GRAVITY
 from .report import json_safe
 from .riser import SEED_FORCES, RiserParameters, write_riser_case
 from .runs import project_commit
@@ -67,7 +68,7 @@ class Corner:
     def params(self) -> RiserParameters:
         """The corner's parameters; a ValueError names what the case writer refuses."""
         params = dataclasses.replace(BASE, **self.changes)
-        tau_r = params.terminal_velocity / 9.81
+        tau_r = params.terminal_velocity / STANDARD_GRAVITY
         end = max(5 * tau_r, 0.05)
         return dataclasses.replace(params, end_time=end, write_interval=end)
 
