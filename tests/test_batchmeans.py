@@ -191,4 +191,4 @@ def test_mean_of_batches_ignores_nan_batches():
     empty = mean_of_batches([math.nan, math.nan])
     assert empty.n_batches == 0 and math.isnan(empty.mean)
     # the dictionary the run statistics store
-    assert set(result.as_dict()) == {"value", "ci95", "n_batches", "lag1"}
+    assert set(result.as_dict()) == {"value", "ci95", "ci95_independent", "n_batches", "lag1"}
