@@ -16,7 +16,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pytest
 
 from conftest import report
 from dsmc_common import GasSpec, finish, start, statistics, write_gas_case

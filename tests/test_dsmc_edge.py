@@ -3,7 +3,6 @@ models (gas off, periodic box)."""
 
 from __future__ import annotations
 
-import math
 import re
 import time
 

@@ -36,7 +36,6 @@ the theory above plus more than 3 error bars.
 from __future__ import annotations
 
 import math
-import shutil
 
 import numpy as np
 import pytest
@@ -96,7 +95,6 @@ def test_anisotropic_relaxation(equilibrium_runs, model):
     specs, results = equilibrium_runs
     case, spec = specs[("aniso", model)]
     s = statistics(case, model)
-    t = s["time"]
     A = s["Txx"] - s["T"]
     A0 = (1.45 - 1.0) * spec.theta0
     nu = collision_frequency(spec.number_density, spec.d, np.mean(s["T"]))

@@ -15,7 +15,6 @@ import subprocess
 import time
 
 import numpy as np
-import pytest
 
 from conftest import report
 from dsmcparcel.openfoam import foam_env
@@ -144,7 +143,7 @@ def test_hand_computed_cases():
     out = run_app(lines)
     wall = time.perf_counter() - t0
     errs = []
-    J, r = np.array(out[0][:3]), np.array(out[0][4:])
+    r = np.array(out[0][4:])
     errs.append(np.abs(r[0:3] - [-1, 0, 0]).max())
     errs.append(np.abs(r[6:9] - [1, 0, 0]).max())
     r = np.array(out[1][4:])
