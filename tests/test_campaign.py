@@ -355,3 +355,21 @@ def test_points_that_cannot_be_fitted_are_left_out():
     # the 95 % interval of two points of sigma 0.1: z(0.975) hypot(0.1, 0.1) / ln(l200/l61)
     half = stats.norm.ppf(0.975) * math.hypot(0.1, 0.1) / math.log(l200 / l61)
     assert two["exponent_ci95_high"] - two["exponent"] == pytest.approx(half, rel=1e-6)
+
+
+def test_rerun_shift_is_measured_against_the_combined_intervals():
+    """dsmcparcel.rerun_shift: the shift of each statistic between two
+    analyses of a run, over the hypotenuse of their intervals (published and
+    as if the batches were independent)."""
+    from dsmcparcel.rerun_shift import STATISTICS, compare
+
+    def analysis(value: float, ci: float, independent: float) -> dict:
+        return {"statistics": {k: {"value": value, "ci95": ci, "ci95_independent": independent}
+                               for k in STATISTICS}}
+
+    rows = compare(analysis(1.0, 0.3, 0.15), analysis(1.5, 0.4, 0.2))
+    assert [r["statistic"] for r in rows] == list(STATISTICS)
+    for r in rows:
+        assert r["shift"] == pytest.approx(0.5)
+        assert r["shift_over_ci95"] == pytest.approx(0.5 / 0.5)          # hypot(0.3, 0.4) = 0.5
+        assert r["shift_over_independent_ci95"] == pytest.approx(0.5 / 0.25)  # hypot(0.15, 0.2) = 0.25
