@@ -373,3 +373,29 @@ def test_rerun_shift_is_measured_against_the_combined_intervals():
         assert r["shift"] == pytest.approx(0.5)
         assert r["shift_over_ci95"] == pytest.approx(0.5 / 0.5)          # hypot(0.3, 0.4) = 0.5
         assert r["shift_over_independent_ci95"] == pytest.approx(0.5 / 0.25)  # hypot(0.15, 0.2) = 0.25
+
+
+def test_grid_dependence_tells_a_width_that_follows_the_cells_from_one_that_does_not():
+    """_grid_dependence on planted results: one size on 20, 40 and 80 cells of one box whose d_cl
+    as found is 5 cells at every grid (p = 1) and, on the common analysis grid, 25 mm at every
+    grid (p = 0), each with a 10 % interval."""
+    from dsmcparcel.campaign import CampaignRun
+
+    width = 0.1
+    runs = {f"d61um-alpha0.004-cells{c}": CampaignRun("d61um", 0.004, cells=c) for c in (20, 40, 80)}
+
+    def analysis(cells: int, d_cl: float) -> dict:
+        return {"record": {"spec": {"params": {"width": width, "ny": cells}}},
+                "statistics": {"log_d_cl": {"value": math.log(d_cl), "ci95": 0.1}}}
+
+    scatter = dict(zip(runs, (1.0, 1.03, 0.97)))  # a few per cent, as the runs scatter
+    per_run = {n: analysis(r.cells, 5 * width / r.cells * scatter[n]) for n, r in runs.items()}
+    common = {n: analysis(r.cells, 0.025 / scatter[n]) for n, r in runs.items()}
+    grids = campaign_results._grid_dependence(runs, per_run, common)
+    g = grids["d61um alpha 0.004"]
+    assert g["cells"] == [20, 40, 80]
+    found, on_one_grid = g["as_found"], g["on_the_coarsest_grid"]
+    assert found["exponent"] == pytest.approx(1.0, abs=0.05)
+    assert found["exponent_ci95_low"] > 0.5  # told from grid-independent
+    assert on_one_grid["exponent"] == pytest.approx(0.0, abs=0.05)
+    assert on_one_grid["exponent_ci95_low"] < 0 < on_one_grid["exponent_ci95_high"]

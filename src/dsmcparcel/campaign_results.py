@@ -291,12 +291,14 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
     ]
     total_wall = sum(r["wall_time"] for r in per_run.values())
     boxes = _box_comparison(runs, per_run)
+    grids = _grid_dependence(runs, per_run, common)
     document = {
         "study": "cluster_campaign",
         "runs_finished": sorted(per_run),
         "runs_missing": [s.name for s in specs if s.name not in per_run],
         "power_laws": fits,
         "box_variants": boxes,
+        "grid_dependence": grids,
         "total_wall_time": total_wall,
         "runs": {n: {"size": runs[n].size, "solid_fraction": runs[n].solid_fraction, "cells": runs[n].cells,
                      "relaxation_distance": relaxation_distance_of(runs[n].size),
@@ -309,10 +311,42 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         "figures": figures,
     }
     (results / "record.json").write_text(json.dumps(json_safe(document), indent=1, allow_nan=False) + "\n")
-    (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, common, fits, boxes, figures,
-                                                  total_wall))
+    (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, common, fits, boxes, grids,
+                                                  figures, total_wall))
     say(f"cluster_campaign: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
     return document
+
+
+def _grid_dependence(runs: dict[str, CampaignRun], per_run: dict[str, Any], common: dict[str, Any]) -> dict[str, Any]:
+    """For each size and solid fraction run on several grids of one box: the exponent p of
+    d_cl = C h^p against the cell size h, of d_cl as found and of d_cl on the coarsest variant's
+    analysis grid, with its 95 % interval.  p = 1: d_cl follows the grid; p = 0: it does not."""
+    families: dict[tuple[str, float], list[str]] = {}
+    for name in common:
+        families.setdefault((runs[name].size, runs[name].solid_fraction), []).append(name)
+    out: dict[str, Any] = {}
+    for (size, alpha), names in sorted(families.items()):
+        if len({runs[n].cells for n in names}) < 2:
+            continue
+
+        def exponent(source: dict[str, Any]) -> dict[str, Any] | None:
+            points = []
+            for n in names:
+                params = per_run[n]["record"]["spec"]["params"]
+                d, sigma = _point(source[n])
+                points.append((params["width"] / params["ny"], d, sigma))
+            fit = power_law_of(points)
+            if fit is not None:
+                fit.pop("seed_exponent_inside_ci95", None)
+            return fit
+
+        out[f"{size} alpha {alpha:g}"] = {
+            "runs": sorted(names, key=lambda n: runs[n].cells),
+            "cells": sorted(runs[n].cells for n in names),
+            "as_found": exponent(per_run),
+            "on_the_coarsest_grid": exponent(common),
+        }
+    return out
 
 
 #: The statistics the box comparison sets side by side
@@ -343,7 +377,7 @@ def _box_comparison(runs: dict[str, CampaignRun], per_run: dict[str, Any]) -> di
 
 def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: dict[str, Any],
               metric: dict[str, Any], common: dict[str, Any], fits: dict[str, Any], boxes: dict[str, Any],
-              figures: list[str], total_wall: float) -> str:
+              grids: dict[str, Any], figures: list[str], total_wall: float) -> str:
     lines = ["# Seed 000's campaign: cluster size against solid fraction and relaxation distance", "",
              "Made by `studies/cluster_campaign.py` (`dsmcparcel.campaign`, `dsmcparcel.campaign_results`); every "
              "number is in `record.json`, each run's in `runs/<name>.json` with its parameters, seed, commit and "
@@ -403,6 +437,15 @@ def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: d
         lines.append(f"| {name} | {runs[name].cells} | {_fmt(dist['median'])} | {_fmt(dist['median_cells'])} | "
                      f"{_fmt(m['median'])} | {_fmt(cdist['median'])} | {_fmt(d)} (×/÷ "
                      f"{_fmt(math.exp(1.96 * sigma) if math.isfinite(sigma) else math.nan)}) |")
+    lines += ["", "Against the cell size h, d_cl = C h^p (95 %; p = 1: d_cl follows the grid, p = 0: it does not):",
+              "", "| size and solid fraction | cells | p, d_cl as found | p, on the coarsest variant's grid |",
+              "|---|---|---|---|"]
+    for key, g in grids.items():
+        def exponent(fit: dict[str, Any] | None) -> str:
+            return "–" if fit is None else (f"{_fmt(fit['exponent'])} ({_fmt(fit['exponent_ci95_low'])} to "
+                                            f"{_fmt(fit['exponent_ci95_high'])})")
+        lines.append(f"| {key} | {', '.join(map(str, g['cells']))} | {exponent(g['as_found'])} | "
+                     f"{exponent(g['on_the_coarsest_grid'])} |")
     lines += ["", "## V against inverse-V clusters (Fig. 3)", "",
               "| run | V: velocity (m/s) | V: minus box mean | V clusters | inverse V: velocity (m/s) | "
               "inverse V: minus box mean | inverse-V clusters |", "|---|---|---|---|---|---|---|"]
