@@ -211,6 +211,8 @@ def main(argv: list[str] | None = None) -> int:
     args.results.mkdir(parents=True, exist_ok=True)
     record_path = args.results / "stability_map.json"
     kept = {r["corner"]: r for r in json.loads(record_path.read_text())["corners"]} if record_path.is_file() else {}
+    # read before the first row rewrites the record, which would make every later reading "-dirty"
+    commit = project_commit()
     for k, corner in enumerate(corners, 1):
         row = run_corner(corner, args.runs)
         kept[corner.name] = row
@@ -219,7 +221,6 @@ def main(argv: list[str] | None = None) -> int:
               + (f", {row['wall_time']:.1f} s" if "wall_time" in row else "")
               + (f" ({row['message']})" if row.get("message") else ""), flush=True)
         rows = [kept[c.name] for c in CORNERS if c.name in kept]
-        commit = project_commit()
         record_path.write_text(json.dumps(json_safe({"commit": commit, "corners": rows}), indent=1) + "\n")
         (args.results / "stability_map.md").write_text(markdown(rows, commit))
     return 0
