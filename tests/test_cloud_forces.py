@@ -456,6 +456,7 @@ def test_convergence_order_analytical_and_euler(tmp_path):
 # --------------------------------------------------------------------------
 
 def test_unselected_lift_and_torque_cost_nothing(tmp_path):
+    STEPS = 50  # noqa: N806
     box = PeriodicBox(width=0.2, height=0.25, ny=16, nz=20)
     rng = np.random.default_rng(3)
     n = 20000
@@ -470,26 +471,28 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
         "with": CloudSettings(forces={**FORCES_FALL, "MagnusLift": None, "SaffmanLift": None},
                               torque_model="viscousTorque"),
     }
-    walls = {name: [] for name in configurations}
+    cpu = {name: [] for name in configurations}
     logs = {}
     total = 0.0
-    # interleaved repeats, the fastest of each: a load change on the shared
-    # machine hits both alike and a single slow run does not count
+    # interleaved repeats, the fastest of each, in CPU time of the steps
+    # (OpenFOAM's ExecutionTime from the first step's end to the last's):
+    # on the shared machine wall time follows the other jobs, CPU time much less
     for repeat in range(5):
         for name, settings in configurations.items():
             case = tmp_path / f"{name}{repeat}"
-            result = run_cloud(case, box, settings, positions, U0, 61.3e-6, omega=omega0, end_time=0.02,
+            result = run_cloud(case, box, settings, positions, U0, 61.3e-6, omega=omega0, end_time=STEPS * 1e-3,
                                delta_t=1e-3, gas_velocity=gas, debug_switches={"objectRegistry": 1})
-            walls[name].append(cloud_wall_time(result.log))
+            times = [float(x) for x in re.findall(r"^ExecutionTime = (\S+) s", result.log, flags=re.M)]
+            cpu[name].append(times[-1] - times[0])
             logs[name] = result.log
             total += result.wall_time
-    t_without, t_with = min(walls["without"]), min(walls["with"])
+    t_without, t_with = min(cpu["without"]), min(cpu["with"])
 
     def registered_in_loop(log: str) -> list[str]:
         """Objects registered during the cloud steps (from the cloud's
         "Solving" line to its report), not by the writes between steps."""
         steps = re.findall(r"^Solving 2-D cloud.*?^Cloud: ", log, flags=re.M | re.S)
-        assert len(steps) == 20
+        assert len(steps) == STEPS
         return re.findall(r"objectRegistry::checkIn : \S+ : checking in (\S+)", "".join(steps))
 
     without, with_ = registered_in_loop(logs["without"]), registered_in_loop(logs["with"])
@@ -497,7 +500,7 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
            t_with=t_with, registered_without=len(without), registered_with=len(with_))
     # The positive control: with the lifts and torque the gas curl and
     # gradient are computed and registered once per step...
-    assert with_.count("curlUc") == 20 and with_.count("gradUc") == 20
+    assert with_.count("curlUc") == STEPS and with_.count("gradUc") == STEPS
     # ...without them the cloud step registers (allocates) no field at all
     assert without == [], f"fields created without lift/torque: {sorted(set(without))}"
     assert t_without < 0.95 * t_with, "the cloud step without lift and torque must be faster"
