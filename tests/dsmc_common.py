@@ -19,7 +19,8 @@ import numpy as np
 
 from dsmcparcel.granular import (  # noqa: F401  (the tests import them from here)
     GasSpec, collision_frequency, cpu_time, haff_tau, haff_temperature, run_segments, set_control, write_gas_case)
-from dsmcparcel.openfoam import foam_process, run_application
+from conftest import run_foam
+from dsmcparcel.openfoam import foam_process
 from dsmcparcel.series import COLLISION_COLUMNS
 
 COLUMNS = COLLISION_COLUMNS
@@ -42,9 +43,7 @@ def run(case: Path, *args: str, parallel: int = 0, check: bool = True, timeout: 
     """Run dsmcCloudFoam (or another application given as args[0])."""
     app = args[0] if args else "dsmcCloudFoam"
     log = case / f"log.{Path(app).name}{'.par' if parallel > 1 else ''}"
-    result = run_application(case, app, *args[1:], ranks=max(parallel, 1), log=log, timeout=timeout, check=False)
-    if check and result.returncode != 0:
-        raise AssertionError(f"{' '.join(result.command)} failed ({result.returncode}):\n{result.log[-4000:]}")
+    result = run_foam(case, app, *args[1:], parallel=parallel, log=log, timeout=timeout, check=check)
     return Run(case, result.log, result.wall_time, result.returncode)
 
 

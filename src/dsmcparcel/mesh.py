@@ -60,8 +60,11 @@ class PeriodicBox:
 
     def block_mesh_dict(self) -> str:
         """system/blockMeshDict of this box (templates/riser's, commented)."""
-        return render(TEMPLATE / "system" / "blockMeshDict", {
-            "thickness": self.dx, "width": self.width, "height": self.height, "ny": self.ny, "nz": self.nz})
+        return render(TEMPLATE / "system" / "blockMeshDict", self.template_values())
+
+    def template_values(self) -> dict[str, float | int]:
+        """What goes into the @name@ of templates/riser/system/blockMeshDict."""
+        return {"thickness": self.dx, "width": self.width, "height": self.height, "ny": self.ny, "nz": self.nz}
 
     def write(self, case_dir: str | Path, mesh: bool = True) -> None:
         """Write system/blockMeshDict and (by default) mesh it with blockMesh."""

@@ -213,7 +213,6 @@ def write_riser_case(case_dir: str | Path, params: RiserParameters, generate: bo
 
 def template_values(params: RiserParameters) -> dict[str, Any]:
     """What goes into each @name@ of templates/riser for ``params``."""
-    box = params.box
     fluctuation = (params.fluctuation_velocity if params.fluctuation_velocity is not None
                    else 0.1 * params.terminal_velocity)
     forces: dict[str, Any] = {name: None for name in params.forces}
@@ -226,7 +225,7 @@ def template_values(params: RiserParameters) -> dict[str, Any]:
         "maxCo": params.max_co, "maxCollisionProbability": params.max_collision_probability,
         "maxDeltaT": params.max_delta_t,
         # system/blockMeshDict
-        "thickness": box.dx, "width": params.width, "height": params.height, "ny": params.ny, "nz": params.nz,
+        **params.box.template_values(),
         # constant/gasProperties
         "rhoGas": params.gas_density, "muGas": params.gas_viscosity,
         "superficialVelocity": params.superficial_velocity,
