@@ -510,6 +510,41 @@ def test_run_matrix_runs_each_run_once(tmp_path):
     assert any("2 finished, 0 to run" in line for line in said)
 
 
+def test_a_run_committed_in_an_earlier_session_is_not_rerun(tmp_path):
+    """On a new machine the runs folder is gone and only the results folder
+    (committed) is there: a run whose committed result holds its finished
+    record counts as finished, and its committed statistics stand while they
+    are the current analysis's."""
+    from dsmcparcel.runs import committed_result_path
+    from dsmcparcel.runstats import ANALYSIS_VERSION, StatisticsError, analyse_finished_run
+
+    results, runs = tmp_path / "results", tmp_path / "runs"
+    specs = [tiny_spec("m1", end_time=0.05), tiny_spec("m2", end_time=0.05, seed=2)]
+    records = run_matrix("test_study", specs, results, runs, say=lambda _: None)
+    committed = committed_result_path(results, "m1")
+    committed.parent.mkdir(parents=True)
+    statistics = {"name": "m1", "analysis_version": ANALYSIS_VERSION, "record": records["m1"], "slip": 1.5}
+    committed.write_text(json.dumps(statistics))
+    shutil.rmtree(runs)  # the new machine: m1 committed, m2 not
+
+    said: list[str] = []
+    again = run_matrix("test_study", specs, results, runs, say=said.append)
+    assert any("1 finished, 1 to run" in line for line in said), said
+    assert not (runs / "m1").exists() and (runs / "m2").is_dir()
+    assert again["m1"] == records["m1"] and again["m2"]["status"] == "finished"
+    assert analyse_finished_run(specs[0], runs / "m1", committed) == statistics
+
+    # an older analysis cannot be redone without the fields: said, not used
+    committed.write_text(json.dumps({**statistics, "analysis_version": ANALYSIS_VERSION - 1}))
+    with pytest.raises(StatisticsError, match="rerun it"):
+        analyse_finished_run(specs[0], runs / "m1", committed)
+    # a committed result of a shorter run is not this run finished: it runs
+    longer = [tiny_spec("m1", end_time=0.1), specs[1]]
+    said.clear()
+    run_matrix("test_study", longer, results, runs, say=said.append)
+    assert any("1 finished, 1 to run" in line for line in said) and (runs / "m1").is_dir()
+
+
 def _nothing_written(runs: Path, names: list[str]) -> bool:
     return not any((runs / n).exists() or (runs / f"{n}.writing").exists() for n in names)
 

@@ -51,6 +51,8 @@ __all__ = [
     "RunError",
     "RunSpec",
     "RunState",
+    "committed_record",
+    "committed_result_path",
     "execute_run",
     "latest_complete_time",
     "project_commit",
@@ -135,6 +137,28 @@ def read_record(case: Path) -> dict[str, Any] | None:
         return json.loads(path.read_text())
     except json.JSONDecodeError as error:
         raise RunError(f"{path}: not a run record ({error})") from error
+
+
+def committed_result_path(results: Path, name: str) -> Path:
+    """Where a study's results folder keeps a run's analysed statistics (committed, with the run record)."""
+    return results / "runs" / f"{name}.json"
+
+
+def committed_record(result: Path, spec: RunSpec) -> dict[str, Any] | None:
+    """The run record inside a committed result, when it is this spec's run finished to at least
+    its end time; None otherwise.  It stands for a run whose case folder is not on this machine
+    (finished in an earlier session): the folder's fields are never committed."""
+    if not result.is_file():
+        return None
+    try:
+        record = json.loads(result.read_text()).get("record", {})
+    except json.JSONDecodeError as error:
+        raise RunError(f"{result}: not a committed run result ({error})") from error
+    fingerprint = record.get("spec", {})
+    if (record.get("status") != "finished" or same_run(fingerprint) != spec.identity()
+            or fingerprint.get("params", {}).get("end_time", 0.0) < spec.params.end_time):
+        return None
+    return record
 
 
 def _write_record(case: Path, record: dict[str, Any]) -> None:

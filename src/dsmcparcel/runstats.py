@@ -34,7 +34,7 @@ from .batchmeans import batch_mean, mean_of_batches, mser_start, steadiness
 from .clusters import ClusterOptions, analyse_snapshot
 from .physics import STANDARD_GRAVITY, terminal_velocity
 from .report import json_safe
-from .runs import SNAPSHOT_DIR, RunSpec, read_record
+from .runs import SNAPSHOT_DIR, RunSpec, committed_record, read_record
 
 #: The shortest transient [tau_R]: in the 61.3 um riser the solid-fraction variance grows
 #: for 60-75 tau_R from the uniform start in every run of the resolution study
@@ -265,7 +265,15 @@ ANALYSIS_VERSION = 5  # 5: intervals widened for correlated batches (batchmeans)
 def analyse_finished_run(spec: RunSpec, case: Path, cache: Path,
                          options: ClusterOptions = ClusterOptions(), coarsen: int = 1) -> dict[str, Any] | None:
     """The statistics of a finished run with its record and costs, cached in ``cache``
-    (redone when the run got more segments or the analysis changed); None when unfinished."""
+    (redone when the run got more segments or the analysis changed); None when unfinished.
+    Without the case folder (a run finished in an earlier session) the committed cache stands,
+    if it is this spec's run and the current analysis."""
+    if not case.exists() and committed_record(cache, spec) is not None:
+        cached = json.loads(cache.read_text())
+        if cached.get("analysis_version") != ANALYSIS_VERSION:
+            raise StatisticsError(f"{cache}: analysed by version {cached.get('analysis_version')} of the analysis, "
+                                  f"not {ANALYSIS_VERSION}, and {case} is not here to analyse again: rerun it")
+        return cached
     record = read_record(case)
     if record is None or record.get("status") != "finished":
         return None

@@ -5,7 +5,10 @@ The runs' case folders go to a *runs folder* (large, never committed); what
 is committed goes to a *results folder*, which ``matrix.json`` ties to one
 study.  A results or runs folder that belongs to another study, or that
 holds a run of the same name with other parameters, stops the invocation
-before anything runs; finished runs are never rerun or deleted.
+before anything runs; finished runs are never rerun or deleted.  A run
+whose case folder is not on this machine but whose result is committed
+(``runs/<name>.json`` in the results folder, finished in an earlier
+session) counts as finished.
 """
 
 from __future__ import annotations
@@ -21,7 +24,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .runs import Progress, RunError, RunSpec, execute_run, read_record, run_state, same_run
+from .runs import (Progress, RunError, RunSpec, committed_record, committed_result_path, execute_run, read_record,
+                   run_state, same_run)
 
 __all__ = ["MATRIX_RECORD", "SweepError", "add_matrix_arguments", "check_matrix", "estimated_cost", "run_matrix"]
 
@@ -164,7 +168,10 @@ def run_matrix(
     todo: list[RunSpec] = []
     for spec in specs:
         case = runs / spec.name
-        if case.exists() and run_state(case, spec, find_restart=False).status == "finished":
+        committed = None if case.exists() else committed_record(committed_result_path(results, spec.name), spec)
+        if committed is not None:  # finished in an earlier session; its case folder is not here
+            records[spec.name] = committed
+        elif case.exists() and run_state(case, spec, find_restart=False).status == "finished":
             records[spec.name] = read_record(case) or {}
         else:
             todo.append(spec)
