@@ -75,3 +75,44 @@ def test_bad_entry_is_named_and_nothing_is_written(tmp_path, capsys, keyword, va
     err = capsys.readouterr().err.strip()
     assert "\n" not in err and str(case / DICTIONARY) in err and keyword in err and phrase in err, err
     assert cloud_digest(case) == written
+
+
+def test_3d_case_from_the_command_line(tmp_path, capsys):
+    """`dsmcparcel case --nx`: the triply periodic box (issue 18), its
+    parameters read back from the dictionaries, and blockMesh's cell order
+    as the initialiser assumes it (x fastest, then y, then z)."""
+    from foamlib import FoamFieldFile, FoamFile
+
+    from dsmcparcel.initcloud import box_of
+    from dsmcparcel.riser import read_riser_parameters
+
+    case = tmp_path / "case3d"
+    assert main(["case", "tutorial", str(case), "--nx", "4", "--ny", "8", "--nz", "8", "--parcels", "5000"]) == 0
+    assert "4x8x8 cells, 5000 parcels" in capsys.readouterr().out
+    params = read_riser_parameters(case)
+    assert (params.nx, params.ny, params.nz, params.depth) == (4, 8, 8, None)
+    box = box_of(case)
+    assert box.is_3d and box.depth == pytest.approx(4 * 0.1 / 8, rel=1e-12)
+    patches = dict(FoamFile(case / "constant" / "polyMesh" / "boundary")[None])
+    assert patches["front"]["type"] == patches["back"]["type"] == "cyclic" and "frontAndBack" not in patches
+    assert len(read_lagrangian(case, "0", "U")) == 5000
+    subprocess.run(["postProcess", "-case", str(case), "-func", "writeCellCentres", "-time", "0"],
+                   check=True, capture_output=True, env=foam_env())
+    centres = np.asarray(FoamFieldFile(case / "0" / "C").internal_field, dtype=float)
+    assert len(centres) == box.n_cells == 256
+    np.testing.assert_array_equal(box.cell_of(centres[:, 1], centres[:, 2], centres[:, 0]), np.arange(256))
+
+
+def test_regular_arrangement_in_3d_is_refused(tmp_path):
+    with pytest.raises(SystemExit, match="regular arrangement .* is 2D only"):
+        main(["case", "suspension389-regular", str(tmp_path / "c"), "--nx", "2"])
+    assert not (tmp_path / "c").exists()
+    # a blockMeshDict made 3D by hand: the initialiser names the keyword, writes nothing
+    case = tmp_path / "edited"
+    write_riser_case(case, PARAMS)
+    (case / DICTIONARY).write_text((case / DICTIONARY).read_text().replace("random;", "regular;"))
+    mesh = case / "system" / "blockMeshDict"
+    mesh.write_text(mesh.read_text().replace("(1 6 6)", "(2 6 6)"))
+    before = cloud_digest(case)
+    assert main(["init-cloud", str(case)]) != 0
+    assert cloud_digest(case) == before

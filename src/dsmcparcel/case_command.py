@@ -26,7 +26,7 @@ BYTES_PER_PARCEL = 0.35e3
 
 def memory_estimate(params: RiserParameters) -> float:
     """Bytes the solver will hold for ``params`` (see BYTES_PER_CELL)."""
-    return BASE_BYTES + BYTES_PER_CELL * params.ny * params.nz + BYTES_PER_PARCEL * params.parcels
+    return BASE_BYTES + BYTES_PER_CELL * params.box.n_cells + BYTES_PER_PARCEL * params.parcels
 
 
 def machine_memory() -> float:
@@ -44,6 +44,8 @@ _OPTIONS = {
     "height": "domain height L (vertical, z) [m]",
     "ny": "cells across the width",
     "nz": "cells along the height",
+    "nx": "cells in the depth (x): 1 is seed 000's 2D box, more a triply periodic 3D box",
+    "depth": "depth of the 3D box (x) [m] (default: nx cells as wide as those across)",
     "parcels": "simulated particles",
     "superficial_velocity": "superficial gas velocity [m/s]",
     "restitution": "coefficient of restitution e",
@@ -100,10 +102,10 @@ def run(args: argparse.Namespace) -> int:
     have = machine_memory()
     if need > have and not args.force:
         raise SystemExit(
-            f"dsmcparcel case: the case would need about {need / 2**30:.3g} GiB ({params.ny * params.nz} cells, "
+            f"dsmcparcel case: the case would need about {need / 2**30:.3g} GiB ({params.box.n_cells} cells, "
             f"{params.parcels} parcels), more than this machine's {have / 2**30:.3g} GiB; use fewer cells "
             "or parcels, or --force")
-    per_cell = params.parcels / (params.ny * params.nz)
+    per_cell = params.parcels / params.box.n_cells
     if per_cell < MIN_PARCELS_PER_CELL:
         print(f"dsmcparcel case: warning: {per_cell:.3g} parcels per cell; a cell's solid fraction then carries "
               f"a Poisson error of about 1/sqrt({per_cell:.3g}) = {100 / math.sqrt(per_cell):.0f} % of its mean",
@@ -128,11 +130,15 @@ def run(args: argparse.Namespace) -> int:
               + ("; startFrom latestTime would continue from them: move them away to start from 0)"
                  if restart else ")"))
     print(
-        f"dsmcparcel case: wrote {case} ({params.ny}x{params.nz} cells, {params.parcels} parcels of "
+        f"dsmcparcel case: wrote {case} ({_cells(params)} cells, {params.parcels} parcels of "
         f"{params.diameter * 1e6:.1f} um, {params.particles_per_parcel:.4g} particles each, "
         f"v_t = {params.terminal_velocity:.4f} m/s)"
     )
     return 0
+
+
+def _cells(params: RiserParameters) -> str:
+    return f"{params.nx}x{params.ny}x{params.nz}" if params.nx > 1 else f"{params.ny}x{params.nz}"
 
 
 def _is_case_entry(name: str) -> bool:

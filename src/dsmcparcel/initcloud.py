@@ -13,7 +13,8 @@ same, byte for byte.  Its keywords::
     fluctuationVelocity  standard deviation of each velocity component [m/s]
     seed                 random seed of the positions and velocities
 
-The box comes from ``system/blockMeshDict`` (one block, cells 1 x ny x nz),
+The box comes from ``system/blockMeshDict`` (one block, cells nx x ny x nz:
+nx = 1 is seed 000's 2D box, more the triply periodic 3D box),
 the particle density from ``constant/cloudProperties``
 (``constantProperties/rho0``).  Every entry is checked before anything is
 written; a missing or impossible one raises :class:`InitialCloudError`
@@ -117,7 +118,7 @@ def read_initial_cloud(case: Path) -> InitialCloud:
 
 
 def box_of(case: Path) -> PeriodicBox:
-    """The periodic box of ``system/blockMeshDict``: one hex block of 1 x ny x nz cells."""
+    """The periodic box of ``system/blockMeshDict``: one hex block of nx x ny x nz cells."""
     path = Path(case) / "system" / "blockMeshDict"
     try:
         data = FoamFile(path)
@@ -127,9 +128,10 @@ def box_of(case: Path) -> PeriodicBox:
     except Exception as error:
         raise InitialCloudError(path, "vertices/blocks", f"not a one-block box: {error}") from error
     extent = points.max(axis=0) - points.min(axis=0)
-    if len(counts) != 3 or counts[0] != 1:
-        raise InitialCloudError(path, "blocks", f"expected one block of 1 x ny x nz cells, not {counts}")
-    return PeriodicBox(float(extent[1]), float(extent[2]), counts[1], counts[2], thickness=float(extent[0]))
+    if len(counts) != 3 or min(counts) < 1:
+        raise InitialCloudError(path, "blocks", f"expected one block of nx x ny x nz cells, not {counts}")
+    return PeriodicBox(float(extent[1]), float(extent[2]), counts[1], counts[2], thickness=float(extent[0]),
+                       nx=counts[0])
 
 
 def _particle_density(case: Path) -> float:
@@ -181,6 +183,9 @@ def write_initial_cloud(case: Path, time_name: str = "0") -> Path:
     if particles_per_parcel < 1:
         raise InitialCloudError(case / DICTIONARY, "parcels",
                                 f"a parcel would stand for {particles_per_parcel:.3g} particles, fewer than one")
+    if spec.arrangement == "regular" and box.is_3d:
+        raise InitialCloudError(case / DICTIONARY, "arrangement",
+                                f"regular (staggered rows) is 2D only, and the box has {box.nx} cells in x; use random")
     rng = np.random.default_rng(spec.seed)
     n = spec.parcels
     if spec.arrangement == "regular":
@@ -188,9 +193,12 @@ def write_initial_cloud(case: Path, time_name: str = "0") -> Path:
     else:
         y = rng.uniform(0, box.width, n)
         z = rng.uniform(0, box.height, n)
-    positions = np.column_stack([np.full(n, 0.5 * box.dx), y, z])
+    # 2D: the mid-plane of the one cell layer (and the same random sequence as before 3D existed)
+    x = rng.uniform(0, box.depth, n) if box.is_3d else np.full(n, 0.5 * box.dx)
+    positions = np.column_stack([x, y, z])
     velocity = rng.normal(0.0, spec.fluctuation_velocity, (n, 3)) + np.asarray(spec.mean_velocity)
-    write_cloud(case, time_name, positions, box.cell_of(y, z), velocity, spec.diameter, rho, particles_per_parcel)
+    cells = box.cell_of(y, z, x) if box.is_3d else box.cell_of(y, z)
+    write_cloud(case, time_name, positions, cells, velocity, spec.diameter, rho, particles_per_parcel)
     convert_to_coordinates(case, time_name)
     mark_complete(case / time_name)
     return case / time_name / "lagrangian" / "cloud"

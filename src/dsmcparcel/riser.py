@@ -9,6 +9,7 @@ fluctuation per parcel, Sec. 3.1) at random positions or, for seed 001's
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -43,6 +44,11 @@ class RiserParameters:
     height: float = 0.25
     ny: int = 80
     nz: int = 80
+    #: cells in x, the depth: 1 is seed 000's 2D box (one cell, empty front
+    #: and back); more make the triply periodic 3D box (issue 18)
+    nx: int = 1
+    #: the depth in x [m]; None: cells as wide in x as across (2D: one cell)
+    depth: float | None = None
     parcels: int = 640_000
     superficial_velocity: float = 0.6
     restitution: float = 0.9
@@ -86,15 +92,20 @@ class RiserParameters:
             raise ValueError("RiserParameters: restitution must be in [0, 1]")
         if self.friction < 0:
             raise ValueError("RiserParameters: friction must be non-negative")
-        if self.parcels < 1 or self.ny < 1 or self.nz < 1:
-            raise ValueError("RiserParameters: parcels, ny and nz must be at least 1")
+        if self.parcels < 1 or self.nx < 1 or self.ny < 1 or self.nz < 1:
+            raise ValueError("RiserParameters: parcels, nx, ny and nz must be at least 1")
+        if self.depth is not None and not self.depth > 0:
+            raise ValueError(f"RiserParameters: depth must be positive, not {self.depth}")
+        if self.nx > 1 and self.arrangement == "regular":
+            raise ValueError("RiserParameters: the regular arrangement (staggered rows) is 2D only; "
+                             "use arrangement random with nx > 1")
         if self.arrangement not in ARRANGEMENTS:
             raise ValueError(f"RiserParameters: arrangement must be one of {', '.join(ARRANGEMENTS)}, "
                              f"not {self.arrangement!r}")
         if self.write_interval > self.end_time:
             raise ValueError("RiserParameters: write_interval is longer than end_time: nothing would be written")
         # The model's validity (issue 16)
-        cell = min(self.width / self.ny, self.height / self.nz)
+        cell = min(self.width / self.ny, self.height / self.nz, *((self.box.dx,) if self.nx > 1 else ()))
         if self.diameter > MAX_DIAMETER_PER_CELL * cell:
             raise ValueError(
                 f"RiserParameters: diameter {self.diameter:g} m is not well below the cell size {cell:g} m "
@@ -107,7 +118,7 @@ class RiserParameters:
 
     @property
     def box(self) -> PeriodicBox:
-        return PeriodicBox(self.width, self.height, self.ny, self.nz)
+        return PeriodicBox(self.width, self.height, self.ny, self.nz, thickness=self.depth, nx=self.nx)
 
     @property
     def terminal_velocity(self) -> float:
@@ -262,6 +273,12 @@ _COLLISION_COEFFS = """
 """
 
 
+def _given_depth(box: PeriodicBox) -> float | None:
+    """The depth as a parameter: None where it is the default (cells as wide in x as across)."""
+    default = box.nx * box.width / box.ny
+    return None if box.thickness is None or math.isclose(box.thickness, default, rel_tol=1e-9) else box.thickness
+
+
 def read_riser_parameters(case_dir: str | Path) -> RiserParameters:
     """The parameters of a riser case, read back from its dictionaries (the
     inverse of write_riser_case; the seed is the initial cloud's)."""
@@ -280,6 +297,7 @@ def read_riser_parameters(case_dir: str | Path) -> RiserParameters:
         diameter=initial.diameter, particle_density=float(cloud["constantProperties"]["rho0"]),
         gas_density=float(gas["rhoGas"]), gas_viscosity=float(gas["muGas"]),
         solid_fraction=initial.solid_fraction, width=box.width, height=box.height, ny=box.ny, nz=box.nz,
+        nx=box.nx, depth=_given_depth(box),
         parcels=initial.parcels, superficial_velocity=float(gas["superficialVelocity"]),
         restitution=float(coeffs.get("e", RiserParameters.restitution)),
         friction=float(coeffs.get("muF", RiserParameters.friction)),

@@ -36,7 +36,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -112,9 +112,14 @@ class RunState:
 
 
 def same_run(fingerprint: dict[str, Any]) -> dict[str, Any]:
-    """A recorded fingerprint without its end time."""
-    params = {k: v for k, v in fingerprint.get("params", {}).items() if k != "end_time"}
+    """A recorded fingerprint without its end time.  A parameter missing from it was
+    recorded before the parameter existed (as nx and depth, issue 18): it had its default."""
+    recorded = {**_PARAMETER_DEFAULTS, **fingerprint.get("params", {})}
+    params = {k: v for k, v in recorded.items() if k != "end_time"}
     return {**fingerprint, "params": params}
+
+
+_PARAMETER_DEFAULTS = {f.name: f.default for f in fields(RiserParameters)}
 
 
 def project_commit() -> str:
