@@ -188,3 +188,119 @@ def test_3d_restart_continues_the_run(tmp_path):
     assert len(second) == len(tail) >= 5
     for name in ("dpdz", "particle", "slip"):
         np.testing.assert_allclose(second[name], tail[name], rtol=1e-8, err_msg=name)
+
+
+def test_report_reads_a_3d_case_and_says_so(uniform_3d):
+    """`dsmcparcel report` on the 3D run: it says 3D, draws the isosurface
+    and the cluster volumes, and its numbers are the run's: the slip is
+    riser.dat's at the written time, and the random start's normalised
+    variance (60 parcels a cell, no velocity spread, three relaxation
+    times) is the Poisson value 1 within its sampling error (400 cells:
+    sqrt(2/400) = 7 %, taken four times)."""
+    import json
+
+    from dsmcparcel.cli import main
+
+    case, params, data, _ = uniform_3d
+    start = time.perf_counter()
+    assert main(["report", str(case), "--no-progress"]) == 0
+    out = case / "postProcessing" / "report"
+    record = json.loads((out / "report.json").read_text())
+    assert record["dimensions"] == 3 and record["grid"]["nx"] == NX
+    assert {"clusters_3d.png", "cluster_volumes.png", "fig2_solid_fraction.png"} <= set(record["figures"])
+    assert all((out / name).stat().st_size > 10_000 for name in record["figures"])
+    assert "3D, grid 4 x 10 x 10 cells" in (out / "report.md").read_text()
+    (row,) = record["times"]
+    assert row["n_regions"] >= 0
+    report("3D report: normalised variance against Poisson", abs(row["normalised_variance"] - 1),
+           time.perf_counter() - start, slip=row["slip_velocity"], riser_slip=float(data["slip"][-1]))
+    assert row["normalised_variance"] == pytest.approx(1, abs=4 * np.sqrt(2 / 400))
+    assert row["slip_velocity"] == pytest.approx(float(data["slip"][-1]), rel=1e-3)
+
+
+def test_clusters_form_in_the_3d_tutorial(copy_case):
+    """tutorials/riser3d on 2 ranks, as its Allrun -parallel runs it: started
+    uniform, it ends with a solid-fraction variance at least 5 times its
+    Poisson value, and its report finds 3D clusters at the last time."""
+    import json
+    import subprocess
+
+    from dsmcparcel.openfoam import foam_env
+    from conftest import tree_digest
+
+    case = copy_case("tutorials/riser3d")
+    committed = tree_digest(case)
+    start = time.perf_counter()
+    result = subprocess.run([str(case / "Allrun"), "-parallel"], capture_output=True, text=True, timeout=1500,
+                            env=foam_env())
+    wall = time.perf_counter() - start
+    assert result.returncode == 0, result.stdout + result.stderr
+    data = read_riser(case)
+    initial, final = data["variance"][0], data["variance"][-1]
+    record = json.loads((case / "postProcessing" / "report" / "report.json").read_text())
+    last = record["times"][-1]
+    report("3D tutorial cluster growth", 0.0, wall, initial=initial, final=final, regions=last["n_regions"],
+           V=last["n_V"], inverse_V=last["n_inverse_V"])
+    assert data["time"][-1] == pytest.approx(1.0)
+    assert np.all(data["parcels"] == 100_000)
+    assert final / initial >= 5
+    assert record["dimensions"] == 3 and last["n_regions"] >= 1
+    subprocess.run([str(case / "Allclean")], capture_output=True, check=True, env=foam_env())
+    assert tree_digest(case) == committed
+
+
+def test_a_gmsh_box_gives_the_blockmesh_result(uniform_3d, tmp_path, capsys):
+    """`dsmcparcel case --mesher gmsh`: the same box meshed by gmsh (its cells
+    numbered otherwise), converted by gmshToFoam, its pairs made cyclic by
+    createPatch: the mixture weight and the slip are the blockMesh box's
+    within 1 %, also with the cells renumbered (renumberMesh), and the
+    report recovers the grid from the cell centres."""
+    import json
+    import subprocess
+
+    from foamlib import FoamFieldFile
+
+    from dsmcparcel.cli import main
+    from dsmcparcel.openfoam import foam_env
+
+    reference, params, expected, _ = uniform_3d
+    case = tmp_path / "gmsh"
+    gas = params.superficial_velocity / (1 - params.solid_fraction)
+    assert main(["case", "tutorial", str(case), "--mesher", "gmsh", "--nx", str(NX), "--ny", "10", "--nz", "10",
+                 "--width", "0.025", "--height", "0.03125", "--parcels", str(params.parcels),
+                 "--solid-fraction", "0.0005", "--end-time", "0.06", "--write-interval", "0.06",
+                 "--fluctuation-velocity", "0", "--collision-model", "none", "--torque-model", "none"]) == 0
+    capsys.readouterr()
+    # the same forces and start as the blockMesh run
+    with FoamFile(case / "constant" / "cloudProperties") as cloud:
+        cloud["subModels", "particleForces"] = {name: None for name in params.forces}
+    with FoamFile(case / "constant" / "initialCloudProperties") as initial:
+        initial["meanVelocity"] = [0.0, 0.0, gas - params.terminal_velocity]
+    # a mesh's cells in another order than blockMesh's (gmsh's transfinite box has blockMesh's)
+    run_foam(case, "renumberMesh", "-overwrite", timeout=300)
+    assert main(["init-cloud", str(case)]) == 0
+    boundary = dict(FoamFile(case / "constant" / "polyMesh" / "boundary")[None])
+    assert {name: boundary[name]["type"] for name in boundary} == {
+        name: "cyclic" for name in ("front", "back", "left", "right", "bottom", "top")}
+    centres = []
+    for folder in (reference, case):
+        subprocess.run(["postProcess", "-case", str(folder), "-func", "writeCellCentres", "-time", "0"],
+                       check=True, capture_output=True, env=foam_env())
+        centres.append(np.asarray(FoamFieldFile(folder / "0" / "C").internal_field, dtype=float))
+    assert len(centres[1]) == len(centres[0]) == NX * 100
+    assert not np.allclose(centres[1], centres[0])  # another cell order
+    result = run_foam(case, "dsmcParcelFoam", timeout=600)
+    data = read_riser(case)
+    late = data["time"] > params.terminal_velocity / STANDARD_GRAVITY
+    weight = mixture_weight(params)
+    measured = -data["dpdz"][late].mean()
+    slip = -data["slip"][late].mean()
+    blockmesh_slip = -expected["slip"][expected["time"] > params.terminal_velocity / STANDARD_GRAVITY].mean()
+    report("gmsh box against the blockMesh box: slip", abs(slip / blockmesh_slip - 1), result.wall_time,
+           weight_error=abs(measured / weight - 1))
+    assert np.all(data["parcels"] == params.parcels)
+    assert abs(measured / weight - 1) < 0.01
+    assert abs(slip / blockmesh_slip - 1) < 0.01
+    assert main(["report", str(case), "--no-progress"]) == 0
+    record = json.loads((case / "postProcessing" / "report" / "report.json").read_text())
+    assert record["dimensions"] == 3 and record["grid"]["nx"] == NX

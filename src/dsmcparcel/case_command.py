@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 from .openfoam import PROJECT_DIR
-from .riser import MAX_DIAMETER_PER_CELL, PRESET_DIRECTORIES, PRESETS, RiserParameters, write_riser_case
+from .riser import MAX_DIAMETER_PER_CELL, MESHERS, PRESET_DIRECTORIES, PRESETS, RiserParameters, write_riser_case
 
 #: Fewer parcels per cell than this are warned about, with the Poisson error they leave
 MIN_PARCELS_PER_CELL = 1.0
@@ -85,6 +85,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
                         help="write the dictionaries, gas fields and scripts only, as the committed case "
                         "directories hold them; Allrun makes the mesh (blockMesh) and the parcels "
                         "(dsmcparcel init-cloud)")
+    parser.add_argument("--mesher", choices=MESHERS, default="blockMesh",
+                        help="what makes the mesh: blockMesh (default; Allrun runs it) or gmsh (a 3D box of "
+                        "structured hexahedra, converted by gmshToFoam, its face pairs made cyclic by createPatch; "
+                        "made here, so not with --dictionaries-only)")
     types = {f.name: f.type for f in dataclasses.fields(RiserParameters)}
     for name, text in _OPTIONS.items():
         kind = int if "int" in str(types[name]) else (str if "str" in str(types[name]) else float)
@@ -120,7 +124,10 @@ def run(args: argparse.Namespace) -> int:
                          f"({_listing(case_files)}); give a new folder, or --force to rewrite the case in it")
     kept = [name for name in held if name != "0" and (_is_time(name) or name.startswith("processor")
                                                        or name == "postProcessing")]
-    case = write_riser_case(target, params, generate=not args.dictionaries_only)
+    if args.mesher == "gmsh" and (args.dictionaries_only or params.nx < 2):
+        raise SystemExit("dsmcparcel case: --mesher gmsh makes the mesh of a 3D box here: give --nx 2 or more, "
+                         "without --dictionaries-only")
+    case = write_riser_case(target, params, generate=not args.dictionaries_only, mesher=args.mesher)
     _copy_scripts(args.preset, case)
     if "0" in held:
         print(f"dsmcparcel case: rewrote the initial time {target / '0'} (--force)")

@@ -39,7 +39,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from scipy import ndimage, sparse, stats
@@ -108,6 +108,7 @@ class Cluster:
     wraps_z: bool
     spans_y: bool  # closes on itself round the periodic width
     spans_z: bool
+    slice_x: int | None = None  # in 3D: the y-z slice (x cell) it is a section of (dsmcparcel.clusters3d)
 
     @property
     def d_cl(self) -> float:
@@ -116,25 +117,29 @@ class Cluster:
 
 
 def label_periodic(mask: np.ndarray, connectivity: Literal[4, 8] = 8) -> tuple[np.ndarray, int]:
-    """Connected components of ``mask`` on a torus (periodic in both directions).
+    """Connected components of ``mask`` on a torus: periodic in every direction,
+    in 2D (nz, ny) or 3D (nz, ny, nx).
 
-    scipy.ndimage.label works on a copy padded by one wrapped cell on each
-    side; every padded cell is a copy of an interior cell, so the labels of
-    both copies belong to one component, which scipy's connected_components
-    merges. Returns labels 1..n (0 = background) and n.
+    ``connectivity`` 8 joins cells that share a face, an edge or a corner
+    (8 neighbours in 2D, 26 in 3D), 4 only cells that share a face (4 in
+    2D, 6 in 3D).  scipy.ndimage.label works on a copy padded by one
+    wrapped cell on each side; every padded cell is a copy of an interior
+    cell, so the labels of both copies belong to one component, which
+    scipy's connected_components merges.  Returns labels 1..n (0 =
+    background) and n.
     """
     mask = np.asarray(mask, dtype=bool)
-    structure = ndimage.generate_binary_structure(2, 2 if connectivity == 8 else 1)
+    rank = mask.ndim
+    structure = ndimage.generate_binary_structure(rank, rank if connectivity == 8 else 1)
     padded = np.pad(mask, 1, mode="wrap")
     padded_labels, n_padded = ndimage.label(padded, structure=structure)
     if n_padded == 0:
         return np.zeros(mask.shape, dtype=np.int64), 0
-    nz, ny = mask.shape
-    ii, jj = np.nonzero(padded)
-    interior = padded_labels[1:-1, 1:-1]
-    copy_of = interior[(ii - 1) % nz, (jj - 1) % ny]
+    where = np.nonzero(padded)
+    interior = padded_labels[(slice(1, -1),) * rank]
+    copy_of = interior[tuple((i - 1) % n for i, n in zip(where, mask.shape))]
     graph = sparse.coo_matrix(
-        (np.ones(len(ii)), (padded_labels[ii, jj], copy_of)), shape=(n_padded + 1, n_padded + 1)
+        (np.ones(len(where[0])), (padded_labels[where], copy_of)), shape=(n_padded + 1, n_padded + 1)
     )
     _, component = connected_components(graph, directed=False)
     merged = np.where(mask, component[interior], -1)
@@ -285,6 +290,12 @@ class SnapshotClusters:
     clusters: tuple[Cluster, ...]
     normalised_variance: float
     mean_particle_velocity_z: float
+    #: in 3D (dsmcparcel.clusters3d): the connected regions, the clusters being their y-z sections
+    regions: tuple[Any, ...] | None = None
+
+    @property
+    def is_3d(self) -> bool:
+        return self.regions is not None
 
     def of_shape(self, shape: Shape) -> list[Cluster]:
         return [c for c in self.clusters if c.shape == shape]
@@ -300,8 +311,8 @@ class SnapshotClusters:
 
     @property
     def clustering_degree(self) -> float:
-        """Fraction of all the solids that sit in clusters."""
-        return float(sum(c.solid_share for c in self.clusters))
+        """Fraction of all the solids that sit in clusters (in 3D, in the regions)."""
+        return float(sum(c.solid_share for c in (self.regions if self.regions is not None else self.clusters)))
 
     def summary(self) -> dict[str, float | int]:
         return {
@@ -315,6 +326,7 @@ class SnapshotClusters:
             "d_cl_median": float(np.median(self.d_cl)) if self.d_cl.size else math.nan,
             "clustering_degree": self.clustering_degree,
             "normalised_variance": self.normalised_variance,
+            **({"n_regions": len(self.regions)} if self.regions is not None else {}),
         }
 
 

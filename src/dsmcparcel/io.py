@@ -106,10 +106,14 @@ def _first_vtk_error(catcher: pv.VtkErrorCatcher) -> str | None:
 
 @dataclass(frozen=True)
 class Grid:
-    """The uniform ``ny`` x ``nz`` grid of a one-cell-thick 2D mesh.
+    """The uniform grid of a periodic box: ``ny`` x ``nz`` cells one cell thick
+    (2D), or ``nx`` x ``ny`` x ``nz`` (3D, issue 18).
 
-    ``cell_index[iz, iy]`` is the OpenFOAM cell number of grid cell (iz, iy),
-    so any cell list ``values`` becomes a grid by ``values[cell_index]``.
+    ``cell_index[iz, iy]`` (2D) or ``cell_index[iz, iy, ix]`` (3D) is the
+    OpenFOAM cell number of a grid cell, so any cell list ``values`` becomes
+    a grid by ``values[cell_index]``.  The grid is recovered from the cell
+    centres, so any mesh of the box's uniform cells will do, whatever order
+    its cells are numbered in.
     """
 
     ny: int
@@ -118,8 +122,18 @@ class Grid:
     z0: float
     width: float  # W, along y
     height: float  # L, along z
-    thickness: float  # along x
+    thickness: float  # along x: the depth
     cell_index: np.ndarray = field(repr=False)
+    nx: int = 1
+    x0: float = 0.0
+
+    @property
+    def is_3d(self) -> bool:
+        return self.nx > 1
+
+    @property
+    def dx(self) -> float:
+        return self.thickness / self.nx
 
     @property
     def dy(self) -> float:
@@ -131,11 +145,20 @@ class Grid:
 
     @property
     def n_cells(self) -> int:
-        return self.ny * self.nz
+        return self.nx * self.ny * self.nz
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """The shape of a scalar field on the grid: (nz, ny), or (nz, ny, nx) in 3D."""
+        return (self.nz, self.ny, self.nx) if self.is_3d else (self.nz, self.ny)
 
     @property
     def cell_volume(self) -> float:
-        return self.dy * self.dz * self.thickness
+        return self.dx * self.dy * self.dz
+
+    @property
+    def x_centres(self) -> np.ndarray:
+        return self.x0 + (np.arange(self.nx) + 0.5) * self.dx
 
     @property
     def y_centres(self) -> np.ndarray:
@@ -147,24 +170,34 @@ class Grid:
 
     @property
     def extent(self) -> tuple[float, float, float, float]:
-        """(left, right, bottom, top) for matplotlib's imshow."""
+        """(left, right, bottom, top) of the y-z plane, for matplotlib's imshow."""
         return (self.y0, self.y0 + self.width, self.z0, self.z0 + self.height)
 
     def to_grid(self, cell_values: np.ndarray) -> np.ndarray:
         return np.asarray(cell_values)[self.cell_index]
 
-    def locate(self, y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Grid indices (iz, iy) of points, wrapped into the periodic box."""
+    def locate(self, y: np.ndarray, z: np.ndarray, x: np.ndarray | None = None) -> tuple[np.ndarray, ...]:
+        """Grid indices (iz, iy), in 3D (iz, iy, ix), of points, wrapped into the periodic box."""
         # Scaled by the box, not the cell, so a point on the far face maps to exactly n.
         iy = np.floor((np.asarray(y) - self.y0) / self.width * self.ny).astype(np.int64) % self.ny
         iz = np.floor((np.asarray(z) - self.z0) / self.height * self.nz).astype(np.int64) % self.nz
-        return iz, iy
+        if not self.is_3d:
+            return iz, iy
+        if x is None:
+            raise ValueError("Grid.locate: a 3D grid needs the points' x")
+        ix = np.floor((np.asarray(x) - self.x0) / self.thickness * self.nx).astype(np.int64) % self.nx
+        return iz, iy, ix
+
+    def flat_index(self, positions: np.ndarray) -> np.ndarray:
+        """The grid cell of each point (n, 3) as one index into the flattened grid."""
+        where = self.locate(positions[:, 1], positions[:, 2], positions[:, 0] if self.is_3d else None)
+        return np.ravel_multi_index(where, self.shape)
 
     @classmethod
     def from_cell_centres(
         cls, centres: np.ndarray, bounds: Sequence[float], where: Path
     ) -> Grid:
-        """Recover the grid from cell centres; refuse anything but a uniform 1 x ny x nz mesh."""
+        """Recover the grid from cell centres; refuse anything but a uniform nx x ny x nz mesh."""
         xmin, xmax, ymin, ymax, zmin, zmax = (float(b) for b in bounds)
         n_cells = len(centres)
 
@@ -175,24 +208,23 @@ class Grid:
         ny = count_distinct(centres[:, 1], ymax - ymin)
         nz = count_distinct(centres[:, 2], zmax - zmin)
         nx = count_distinct(centres[:, 0], xmax - xmin)
-        if nx != 1 or ny * nz != n_cells:
+        if nx * ny * nz != n_cells:
             raise CaseError(
                 where,
-                f"mesh is not a uniform 1 x ny x nz grid ({n_cells} cells, "
+                f"mesh is not a uniform nx x ny x nz grid ({n_cells} cells, "
                 f"{nx} x {ny} x {nz} distinct centres)",
             )
-        dy, dz = (ymax - ymin) / ny, (zmax - zmin) / nz
-        iy = np.floor((centres[:, 1] - ymin) / dy).astype(np.int64)
-        iz = np.floor((centres[:, 2] - zmin) / dz).astype(np.int64)
-        off_centre = max(
-            np.max(np.abs(centres[:, 1] - ymin - (iy + 0.5) * dy)) / dy,
-            np.max(np.abs(centres[:, 2] - zmin - (iz + 0.5) * dz)) / dz,
-        )
-        cell_index = np.full((nz, ny), -1, dtype=np.int64)
-        cell_index[iz, iy] = np.arange(n_cells)
+        spacing = [(xmax - xmin) / nx, (ymax - ymin) / ny, (zmax - zmin) / nz]
+        lower = [xmin, ymin, zmin]
+        index = [np.floor((centres[:, k] - lower[k]) / spacing[k]).astype(np.int64) for k in range(3)]
+        off_centre = max(np.max(np.abs(centres[:, k] - lower[k] - (index[k] + 0.5) * spacing[k])) / spacing[k]
+                         for k in range(3) if (nx, ny, nz)[k] > 1)
+        shape = (nz, ny, nx) if nx > 1 else (nz, ny)
+        cell_index = np.full(shape, -1, dtype=np.int64)
+        cell_index[(index[2], index[1], index[0]) if nx > 1 else (index[2], index[1])] = np.arange(n_cells)
         if off_centre > 1e-3 or np.any(cell_index < 0):
-            raise CaseError(where, "mesh cells are not evenly spaced in y and z")
-        return cls(ny, nz, ymin, zmin, ymax - ymin, zmax - zmin, xmax - xmin, cell_index)
+            raise CaseError(where, "mesh cells are not evenly spaced in x, y and z")
+        return cls(ny, nz, ymin, zmin, ymax - ymin, zmax - zmin, xmax - xmin, cell_index, nx=nx, x0=xmin)
 
 
 @dataclass(frozen=True)
@@ -219,8 +251,7 @@ def bin_parcels(parcels: Parcels, grid: Grid) -> tuple[np.ndarray, np.ndarray]:
 
     Cells without parcels get NaN velocity.
     """
-    iz, iy = grid.locate(parcels.positions[:, 1], parcels.positions[:, 2])
-    flat = iz * grid.ny + iy
+    flat = grid.flat_index(parcels.positions)
     weight = parcels.solid_volume
     solids = np.bincount(flat, weights=weight, minlength=grid.n_cells)
     velocity = np.stack(
@@ -229,10 +260,7 @@ def bin_parcels(parcels: Parcels, grid: Grid) -> tuple[np.ndarray, np.ndarray]:
     )
     with np.errstate(invalid="ignore", divide="ignore"):
         velocity = np.where(solids[:, None] > 0, velocity / solids[:, None], np.nan)
-    return (
-        (solids / grid.cell_volume).reshape(grid.nz, grid.ny),
-        velocity.reshape(grid.nz, grid.ny, 3),
-    )
+    return (solids / grid.cell_volume).reshape(grid.shape), velocity.reshape(*grid.shape, 3)
 
 
 @dataclass(frozen=True)
@@ -357,7 +385,8 @@ class Case:
         return _exists(self.time_dir(time) / name)
 
     def cell_field(self, time: float | str, name: str) -> np.ndarray:
-        """A volScalarField as (nz, ny) or a volVectorField as (nz, ny, 3), float64."""
+        """A volScalarField on the grid, (nz, ny) or in 3D (nz, ny, nx), or a
+        volVectorField with a last axis of 3; float64."""
         tname = self.time_name(time)
         path = self.time_dir(tname) / name
         if not _exists(path):

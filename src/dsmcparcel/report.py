@@ -6,6 +6,11 @@ anything is written into any case. Output goes to
 ``<case>/postProcessing/report/``: the figures of seed 000 (Figs. 2, 3, 5, 6,
 and 4 when several cases are given), the cluster-size distribution, seed 001's
 slip history, ``report.md`` and ``report.json``.
+
+A 3D case (issue 18) is analysed through its y-z sections and its
+connected regions (:mod:`dsmcparcel.clusters3d`); its maps show the first
+y-z slice, and two pictures are added: the clusters' isosurface and the
+distribution of their sizes.  The report says which kind it read.
 """
 
 from __future__ import annotations
@@ -20,7 +25,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-from . import __version__, figures
+from . import __version__, figures, figures3d
 from .clusters import (
     ClusterOptions,
     RunClusterStatistics,
@@ -29,6 +34,7 @@ from .clusters import (
     parcel_weight_ratio,
     summarise_run,
 )
+from .clusters3d import analyse_snapshot_3d
 from .io import Case, CaseError, Grid, ParticleProperties, Snapshot, entry_number, open_case, read_particle_properties
 from .powerlaw import PowerLawFit, fit_power_law_to_runs
 from .slip import SlipSeries, slip_point, slip_series
@@ -83,6 +89,11 @@ class CaseAnalysis:
     def mean_solid_fraction(self) -> float:
         return float(np.mean([s.mean_solid_fraction for s in self.clusters.snapshots]))
 
+    @property
+    def region_volumes(self) -> list[float]:
+        """3D: the volumes of the connected clusters, pooled over the times (m3)."""
+        return [r.volume for s in self.clusters.snapshots for r in (s.regions or ())]
+
     def run_point(self) -> figures.RunPoint:
         return figures.RunPoint(
             label=self.label,
@@ -91,6 +102,11 @@ class CaseAnalysis:
             relaxation_distance=self.properties.relaxation_distance,
             particle_diameter=self.properties.diameter,
         )
+
+
+def in_plane(values: np.ndarray, grid: Grid, ix: int = 0) -> np.ndarray:
+    """On a 3D grid a field's y-z slice ``ix`` (the seed's plane); on a 2D grid the field."""
+    return np.asarray(values)[:, :, ix] if grid.is_3d else np.asarray(values)
 
 
 def _evenly_spaced(names: Sequence[str], count: int) -> list[str]:
@@ -142,15 +158,17 @@ def analyse_case(
     for tname in tqdm(times, desc=f"{case.name}", unit="time", disable=None if show_bar is None else not show_bar,
                       leave=False):  # fmt: skip
         snapshot = case.snapshot(tname)
-        found = analyse_snapshot(
-            snapshot.alphap, grid.dy, grid.dz, snapshot.Up[..., 2], time=snapshot.time,
-            parcels_per_cell=parcels_per_cell if parcels_per_cell > 0 else None,
-            weight_ratio=weight_ratio, options=options.clusters,
-        )  # fmt: skip
+        statistics = dict(time=snapshot.time, parcels_per_cell=parcels_per_cell if parcels_per_cell > 0 else None,
+                          weight_ratio=weight_ratio, options=options.clusters)
+        if grid.is_3d:
+            found = analyse_snapshot_3d(snapshot.alphap, grid.dx, grid.dy, grid.dz, snapshot.Up[..., 2],
+                                        **statistics)
+        else:
+            found = analyse_snapshot(snapshot.alphap, grid.dy, grid.dz, snapshot.Up[..., 2], **statistics)
         snapshots.append(found)
         points.append(slip_point(snapshot.time, snapshot.alphap, snapshot.alphac, snapshot.U, snapshot.Up, found))
         if tname in map_times:
-            maps.append((snapshot.time, snapshot.alphap))
+            maps.append((snapshot.time, in_plane(snapshot.alphap, grid)))
         if math.isfinite(alphac_min):
             clipped_per_time.append(int(np.count_nonzero(snapshot.alphac <= alphac_min * (1 + 1e-9))))
     assert snapshot is not None  # written_times never returns an empty list
@@ -202,7 +220,7 @@ def compare(analyses: Sequence[CaseAnalysis]) -> Comparison:
         d = a.properties.diameter
         size = f"d = {d * 1e6:.3g} µm, " if math.isfinite(d) else ""
         title = f"{a.label}\n{size}t = {float(tname):g} s"
-        panels.append(figures.MapPanel(title=title, alphap=alphap, extent=a.grid.extent))
+        panels.append(figures.MapPanel(title=title, alphap=in_plane(alphap, a.grid), extent=a.grid.extent))
     return Comparison(runs=runs, fit=fit, panels=panels, common_time=float(common_name) if common_name else None)
 
 
@@ -279,10 +297,18 @@ def _markdown(
         f"# Cluster report: {analysis.label}",
         "",
         f"Case `{analysis.case.path}`, {len(analysis.times)} written times from {analysis.times[0]} to "
-        f"{analysis.times[-1]} s; grid {g.ny} x {g.nz} cells, W = {g.width:g} m, L = {g.height:g} m.",
+        f"{analysis.times[-1]} s; " + (
+            f"3D, grid {g.nx} x {g.ny} x {g.nz} cells, depth {g.thickness:g} m, W = {g.width:g} m, "
+            f"L = {g.height:g} m." if g.is_3d else
+            f"2D, grid {g.ny} x {g.nz} cells, W = {g.width:g} m, L = {g.height:g} m."),
         f"Made by dsmcparcel {__version__}. Clusters: alpha_p above {_threshold_text(cluster_options)}, "
-        f"at least {cluster_options.min_cells} cells, {cluster_options.connectivity}-connected across both "
-        "periodic boundaries.",
+        f"at least {cluster_options.min_cells} cells, " + (
+            ("joined through faces, edges and corners" if cluster_options.connectivity == 8 else
+             "joined through faces") + " across all three periodic boundaries. The clusters counted, their "
+            "shapes, d_cl and velocities are those of the y-z sections (each x slice analysed as in 2D); "
+            "the clustering degree and the cluster volumes are the connected 3D clusters'."
+            if g.is_3d else
+            f"{cluster_options.connectivity}-connected across both periodic boundaries."),
         "",
         "| quantity | value |",
         "|---|---|",
@@ -346,15 +372,31 @@ def write_report(analysis: CaseAnalysis, comparison: Comparison, options: Report
     out.mkdir(parents=True, exist_ok=True)
     g = analysis.grid
     title = analysis.label
+    last = analysis.last
+    if g.is_3d:
+        plane = f", y-z slice x = {g.x_centres[0]:.3g} m"
+        sections = [c for c in analysis.last_clusters.clusters if c.slice_x == 0]
+    else:
+        plane, sections = "", list(analysis.last_clusters.clusters)
     written = [
         figures.solid_fraction_maps([m for _, m in analysis.maps], [t for t, _ in analysis.maps], g.extent,
-                                    out / "fig2_solid_fraction.png", title=title),
-        figures.flow_field(analysis.last.alphap, analysis.last.alphac, analysis.last.U, analysis.last.Up, g.extent,
-                           out / "fig3_flow_field.png", clusters=analysis.last_clusters.clusters,
-                           block_cells=options.block_cells, title=f"{title}, t = {analysis.last.time:g} s"),
-        figures.cluster_size_distribution(analysis.clusters.d_cl, out / "cluster_sizes.png", title=title),
+                                    out / "fig2_solid_fraction.png", title=title + plane),
+        figures.flow_field(in_plane(last.alphap, g), in_plane(last.alphac, g), in_plane(last.U, g),
+                           in_plane(last.Up, g), g.extent, out / "fig3_flow_field.png", clusters=sections,
+                           block_cells=options.block_cells, title=f"{title}, t = {last.time:g} s{plane}"),
+        figures.cluster_size_distribution(analysis.clusters.d_cl, out / "cluster_sizes.png",
+                                          title=title + (" (y-z sections)" if g.is_3d else "")),
         figures.slip_history(analysis.slip, out / "slip.png", title=title),
     ]  # fmt: skip
+    if g.is_3d:
+        written += [
+            figures3d.cluster_isosurface(last.alphap, (g.dx, g.dy, g.dz), analysis.last_clusters.threshold,
+                                         out / "clusters_3d.png", origin=(g.x0, g.y0, g.z0),
+                                         title=f"{title}, t = {last.time:g} s: alpha_p = "
+                                               f"{analysis.last_clusters.threshold:.3g}"),
+            figures3d.region_size_distribution(analysis.region_volumes, out / "cluster_volumes.png",
+                                               title=title + " (3D clusters)"),
+        ]
     if len(comparison.panels) > 1:
         written.append(figures.particle_size_comparison(comparison.panels, out / "fig4_particle_sizes.png"))
     written += [
@@ -369,7 +411,8 @@ def write_report(analysis: CaseAnalysis, comparison: Comparison, options: Report
         "case": str(analysis.case.path),
         "label": analysis.label,
         "generated_by": f"dsmcparcel {__version__}",
-        "grid": {"ny": g.ny, "nz": g.nz, "width": g.width, "height": g.height, "thickness": g.thickness},
+        "dimensions": 3 if g.is_3d else 2,
+        "grid": {"nx": g.nx, "ny": g.ny, "nz": g.nz, "width": g.width, "height": g.height, "thickness": g.thickness},
         "cluster_options": asdict(options.clusters),
         "properties": asdict(analysis.properties),
         "summary": summary,

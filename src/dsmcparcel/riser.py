@@ -143,6 +143,10 @@ PRESETS: dict[str, RiserParameters] = {
                               end_time=6.0, write_interval=0.5),
     "tutorial": RiserParameters(ny=40, nz=40, parcels=40_000, width=0.1, height=0.125,
                                 end_time=1.0, write_interval=0.1),
+    # The triply periodic 3D box (issue 18): the tutorial's 2.5 mm cells,
+    # 20 x 20 x 25 of them, 10 parcels a cell
+    "tutorial3d": RiserParameters(nx=20, ny=20, nz=25, parcels=100_000, width=0.05, height=0.0625,
+                                  end_time=1.0, write_interval=0.1),
 }
 
 
@@ -199,6 +203,7 @@ PRESET_DIRECTORIES: dict[str, Path] = {
     "d200um": Path("cases/d200um"),
     "d500um": Path("cases/d500um"),
     "tutorial": Path("tutorials/riser61um"),
+    "tutorial3d": Path("tutorials/riser3d"),
     "suspension389-regular": Path("cases/suspension389/regular"),
     "suspension389-random": Path("cases/suspension389/random"),
 }
@@ -208,16 +213,31 @@ PRESET_DIRECTORIES: dict[str, Path] = {
 GENERATED = (Path("constant/polyMesh"), Path("0/lagrangian"), Path("0/uniform"))
 
 
-def write_riser_case(case_dir: str | Path, params: RiserParameters, generate: bool = True) -> Path:
+#: What makes the mesh: blockMesh (from system/blockMeshDict, as Allrun does) or gmsh (3D only)
+MESHERS = ("blockMesh", "gmsh")
+
+
+def write_riser_case(case_dir: str | Path, params: RiserParameters, generate: bool = True,
+                     mesher: str = "blockMesh") -> Path:
     """Write the dictionaries and gas fields of a riser case for ``params``
     (templates/riser, as committed in cases/ and tutorials/); with
-    ``generate`` also its mesh (blockMesh) and initial parcels (the
-    initialiser), as Allrun makes them."""
+    ``generate`` also its mesh (blockMesh, as Allrun makes it, or gmsh:
+    dsmcparcel.gmshbox) and initial parcels (the initialiser)."""
+    if mesher not in MESHERS:
+        raise ValueError(f"write_riser_case: mesher must be one of {', '.join(MESHERS)}, not {mesher!r}")
+    if mesher == "gmsh" and (not generate or params.nx < 2):
+        raise ValueError("write_riser_case: the gmsh mesh is made here, for a 3D box (nx > 1): "
+                         "not with the dictionaries only, nor for a 2D box")
     case = Path(case_dir)
     case.mkdir(parents=True, exist_ok=True)
     write_template(case, template_values(params))
     if generate:
-        run_block_mesh(case)
+        if mesher == "gmsh":
+            from .gmshbox import write_gmsh_box
+
+            write_gmsh_box(case, params.box)
+        else:
+            run_block_mesh(case)
         write_initial_cloud(case)
     return case
 
