@@ -32,6 +32,7 @@ import pyvista as pv
 from . import series
 from .batchmeans import batch_mean, mean_of_batches, mser_start, steadiness
 from .clusters import ClusterOptions, analyse_snapshot
+from .clusters3d import analyse_snapshot_3d
 from .physics import STANDARD_GRAVITY, terminal_velocity
 from .report import json_safe
 from .runs import SNAPSHOT_DIR, RunSpec, committed_record, read_record
@@ -58,9 +59,9 @@ def read_riser_series(case: Path) -> dict[str, np.ndarray]:
 @dataclass(frozen=True)
 class FieldSnapshot:
     time: float
-    alphap: np.ndarray  # (nz, ny)
+    alphap: np.ndarray  # (nz, ny), in 3D (nz, ny, nx)
     alphac: np.ndarray
-    Up: np.ndarray  # (nz, ny, 3)
+    Up: np.ndarray  # (nz, ny, 3), in 3D (nz, ny, nx, 3)
     U: np.ndarray
 
 
@@ -72,8 +73,9 @@ def _snapshot_index(path: Path) -> int:
 
 
 def read_snapshots(case: Path, ny: int, nz: int, width: float, height: float,
-                   t_min: float = -math.inf) -> list[FieldSnapshot]:
-    """The cell-field snapshots of a run from ``t_min`` on, on the (nz, ny) grid.
+                   t_min: float = -math.inf, *, nx: int = 1, depth: float | None = None) -> list[FieldSnapshot]:
+    """The cell-field snapshots of a run from ``t_min`` on, on the (nz, ny)
+    grid, or with ``nx`` > 1 cells over ``depth`` the (nz, ny, nx) grid.
 
     The samples are the ``.vtm`` files on disk, each with the time it holds:
     vtkWrite's ``.series`` index is rewritten at every sample, so a kill can
@@ -107,15 +109,20 @@ def read_snapshots(case: Path, ny: int, nz: int, width: float, height: float,
             iy = np.clip((centres[:, 1] / (width / ny)).astype(int), 0, ny - 1)
             iz = np.clip((centres[:, 2] / (height / nz)).astype(int), 0, nz - 1)
             flat = iz * ny + iy
-            if len(flat) != ny * nz or len(np.unique(flat)) != ny * nz:
-                raise StatisticsError(f"{path}: {len(flat)} cells do not make the {ny} x {nz} grid")
+            if nx > 1:
+                extent = depth if depth is not None else nx * width / ny
+                ix = np.clip((centres[:, 0] / (extent / nx)).astype(int), 0, nx - 1)
+                flat = flat * nx + ix
+            if len(flat) != nx * ny * nz or len(np.unique(flat)) != nx * ny * nz:
+                raise StatisticsError(f"{path}: {len(flat)} cells do not make the {nx} x {ny} x {nz} grid")
             order = np.argsort(flat)
+        shape = (nz, ny, nx) if nx > 1 else (nz, ny)
 
         def grid(name: str) -> np.ndarray:
             if name not in mesh.cell_data:
                 raise StatisticsError(f"{path}: no cell field {name}")
             values = np.asarray(mesh.cell_data[name], dtype=np.float64)[order]
-            return values.reshape((nz, ny) + values.shape[1:])
+            return values.reshape(shape + values.shape[1:])
 
         out.append(FieldSnapshot(t, grid("alphap"), grid("alphac"), grid("Up"), grid("U")))
     out.sort(key=lambda s: s.time)
@@ -128,17 +135,21 @@ def _stat(times: np.ndarray, values: np.ndarray, n_batches: int) -> dict[str, fl
 
 def coarsened(snap: FieldSnapshot, k: int) -> FieldSnapshot:
     """The snapshot on a grid ``k`` times coarser each way: solid fractions averaged over each
-    block of k x k cells, particle velocities weighted by them, gas velocities by the void fraction."""
+    block of k x k (in 3D k x k x k) cells, particle velocities weighted by them, gas velocities
+    by the void fraction."""
     if k == 1:
         return snap
-    nz, ny = snap.alphap.shape
-    if nz % k or ny % k:
-        raise StatisticsError(f"a {ny} x {nz} grid does not coarsen by {k}")
+    shape = snap.alphap.shape
+    if any(n % k for n in shape):
+        raise StatisticsError(f"a {' x '.join(map(str, reversed(shape)))} grid does not coarsen by {k}")
+    split = tuple(x for n in shape for x in (n // k, k))
+    within = tuple(range(1, 2 * len(shape), 2))
 
     def blocks(a: np.ndarray) -> np.ndarray:
-        return a.reshape(nz // k, k, ny // k, k, *a.shape[2:]).sum(axis=(1, 3))
+        return a.reshape(*split, *a.shape[len(shape):]).sum(axis=within)
 
-    alphap, alphac = blocks(snap.alphap) / k**2, blocks(snap.alphac) / k**2
+    cells = k ** len(shape)
+    alphap, alphac = blocks(snap.alphap) / cells, blocks(snap.alphac) / cells
     up = np.nan_to_num(snap.Up)
     with np.errstate(invalid="ignore", divide="ignore"):
         Up = blocks(up * snap.alphap[..., None]) / blocks(snap.alphap)[..., None]
@@ -165,7 +176,8 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
         t_start = max(mser, min(MIN_TRANSIENT_TAU_R * tau_r, 0.5 * t[-1]))
     window = t >= t_start
     tw = t[window]
-    n_cells = params.ny * params.nz
+    nx = getattr(params, "nx", 1)
+    n_cells = nx * params.ny * params.nz
     # var(alphap)/mean^2: the normalised variance times the Poisson value's
     # (1 - 1/n_cells)/ppc; once clusters form it is set by them, while the
     # normalised variance grows with the parcels per cell by its definition
@@ -180,17 +192,24 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
               for name, column in (("normalised_variance", "normalisedVariance"), ("slip_velocity", "slip"))}
     limits, counts = np.unique(riser["deltaTLimit"][window], return_counts=True)
 
-    snaps = read_snapshots(case, params.ny, params.nz, params.width, params.height, t_min=t_start)
+    depth = getattr(params, "depth", None)
+    snaps = read_snapshots(case, params.ny, params.nz, params.width, params.height, t_min=t_start,
+                           nx=nx, depth=depth)
     max_alphap = max((float(s.alphap.max()) for s in snaps), default=math.nan)
     snaps = [coarsened(s, coarsen) for s in snaps]
     dy, dz = coarsen * params.width / params.ny, coarsen * params.height / params.nz
-    area = params.width * params.height
+    dx = coarsen * (depth if depth is not None else nx * params.width / params.ny) / nx
+    # clusters per unit area of the y-z plane (in 3D: of all its sections, nx / coarsen of them)
+    area = params.width * params.height * max(nx // coarsen, 1)
     ts, degree, per_area = [], [], []
     # (time, value) of every V cluster's width and of every V / inverse-V cluster's velocity
     rows: dict[str, list[tuple[float, float]]] = {"d_cl": [], "velocity_V": [], "velocity_V_relative": [],
                                                   "velocity_inverse_V": [], "velocity_inverse_V_relative": []}
     for snap in snaps:
-        found = analyse_snapshot(snap.alphap, dy, dz, snap.Up[..., 2], time=snap.time, options=options)
+        if nx > 1:
+            found = analyse_snapshot_3d(snap.alphap, dx, dy, dz, snap.Up[..., 2], time=snap.time, options=options)
+        else:
+            found = analyse_snapshot(snap.alphap, dy, dz, snap.Up[..., 2], time=snap.time, options=options)
         ts.append(snap.time)
         degree.append(found.clustering_degree)
         per_area.append(found.n_clusters / area)
@@ -216,7 +235,8 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
         return {n: float(np.percentile(d, q)) / scale for n, q in zip(names, (50, 10, 90), strict=True)}
 
     return {
-        "analysis_grid": {"ny": params.ny // coarsen, "nz": params.nz // coarsen, "coarsen": coarsen},
+        "analysis_grid": {**({"nx": nx // coarsen} if nx > 1 else {}), "ny": params.ny // coarsen,
+                          "nz": params.nz // coarsen, "coarsen": coarsen},
         "window": {"start": float(t_start), "mser_start": float(mser), "end": float(t[-1]), "tau_R": tau_r,
                    "length_tau_R": float((t[-1] - t_start) / tau_r), "steps": int(window.sum()),
                    "snapshots": len(snaps), "steady": steady},
