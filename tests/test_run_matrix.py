@@ -545,6 +545,21 @@ def test_a_run_committed_in_an_earlier_session_is_not_rerun(tmp_path):
     assert any("1 finished, 1 to run" in line for line in said) and (runs / "m1").is_dir()
 
 
+def test_only_runs_the_named_runs(tmp_path):
+    """--only: the named runs are run now, the others left for later and said;
+    a name the matrix does not have stops before anything runs."""
+    results, runs = tmp_path / "results", tmp_path / "runs"
+    specs = [tiny_spec("m1", end_time=0.05), tiny_spec("m2", end_time=0.05, seed=2)]
+    with pytest.raises(SweepError, match="does not have: m3"):
+        run_matrix("test_study", specs, results, runs, only=["m3"], say=lambda _: None)
+    assert _nothing_written(runs, ["m1", "m2"])
+    said: list[str] = []
+    records = run_matrix("test_study", specs, results, runs, only=["m2"], say=said.append)
+    assert list(records) == ["m2"] and not (runs / "m1").exists()
+    assert any("0 finished, 1 to run" in line and "1 left for later (--only)" in line for line in said), said
+    assert set(json.loads((results / MATRIX_RECORD).read_text())["runs"]) == {"m1", "m2"}
+
+
 def _nothing_written(runs: Path, names: list[str]) -> bool:
     return not any((runs / n).exists() or (runs / f"{n}.writing").exists() for n in names)
 

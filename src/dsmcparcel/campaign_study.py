@@ -51,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
             max_collision_probability=args.max_collision_probability, cells=args.cells)
         if not args.analyse:
             run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
-                       cheapest_first=args.cheapest_first,
+                       cheapest_first=args.cheapest_first, only=args.only,
                        progress_interval=args.progress_interval, say=lambda line: print(line, flush=True))
     except SweepError as error:
         print(error, file=sys.stderr)

@@ -218,7 +218,8 @@ def main(argv: list[str] | None = None) -> int:
         specs = dimension_specs(args.relaxation_times, args.cell, args.width, args.height, args.parcels_per_cell)
         if not args.analyse:
             run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
-                       cheapest_first=args.cheapest_first, progress_interval=args.progress_interval, say=say)
+                       cheapest_first=args.cheapest_first, only=args.only,
+                       progress_interval=args.progress_interval, say=say)
     except (SweepError, ValueError) as error:
         print(error, file=sys.stderr)
         return 2

@@ -47,6 +47,10 @@ def add_matrix_arguments(parser: argparse.ArgumentParser, runs: Path, results: P
     parser.add_argument("--progress-interval", type=float, default=60.0, help="seconds between progress lines")
     parser.add_argument("--cheapest-first", action="store_true",
                         help="with --jobs > 1, still start the cheapest runs first (default: the dearest)")
+    parser.add_argument("--only", type=lambda text: [n.strip() for n in text.split(",") if n.strip()],
+                        default=None, metavar="NAME[,NAME...]",
+                        help="run only these runs of the matrix now (the results still cover all of it): "
+                        "to fit what is left into the time a machine has")
 
 
 def check_matrix(study: str, specs: Sequence[RunSpec], results: Path, runs: Path) -> None:
@@ -150,17 +154,23 @@ def run_matrix(
     ranks: int = 1,
     jobs: int = 1,
     cheapest_first: bool = False,
+    only: Sequence[str] | None = None,
     on_finished: Callable[[RunSpec, dict[str, Any]], None] | None = None,
     say: Callable[[str], None] = print,
     progress_interval: float = 60.0,
 ) -> dict[str, dict[str, Any]]:
     """Run every spec to its end (finished ones skipped); returns the run records by name.
 
-    ``ranks`` per run (decomposed when more than one), ``jobs`` runs at once.
-    ``on_finished`` is called as each run finishes (to write its results).
+    ``ranks`` per run (decomposed when more than one), ``jobs`` runs at once;
+    with ``only``, just the runs of those names (the others are left as they
+    are and are not returned unless finished).  ``on_finished`` is called as
+    each run finishes (to write its results).
     """
     if ranks < 1 or jobs < 1:
         raise SweepError(f"{study}: ranks and jobs must be at least 1")
+    unknown = sorted(set(only or ()) - {s.name for s in specs})
+    if unknown:
+        raise SweepError(f"{study}: --only names runs the matrix does not have: {', '.join(unknown)}")
     check_matrix(study, specs, results, runs)
     _claim(study, specs, results)
     runs.mkdir(parents=True, exist_ok=True)
@@ -173,7 +183,7 @@ def run_matrix(
             records[spec.name] = committed
         elif case.exists() and run_state(case, spec, find_restart=False).status == "finished":
             records[spec.name] = read_record(case) or {}
-        else:
+        elif only is None or spec.name in only:
             todo.append(spec)
     # one at a time: cheapest first, so results come early; several at once: dearest first,
     # so the long runs do not end alone (longest-processing-time-first scheduling)
@@ -182,8 +192,10 @@ def run_matrix(
     forecast = _Forecast(cost, {s.name: s.params.diameter for s in specs}, jobs)
     for name, record in records.items():
         forecast.finished(name, record.get("wall_time", 0.0))
+    left_out = len(specs) - len(records) - len(todo)
     say(f"{study}: {len(specs)} runs, {len(records)} finished, {len(todo)} to run "
-        f"({ranks} rank{'s' if ranks > 1 else ''} each, {jobs} at a time)")
+        f"({ranks} rank{'s' if ranks > 1 else ''} each, {jobs} at a time)"
+        + (f"; {left_out} left for later (--only)" if left_out else ""))
     lock = threading.Lock()
     running: dict[str, Progress] = {}
 
@@ -218,4 +230,4 @@ def run_matrix(
         with ThreadPoolExecutor(max_workers=jobs) as pool:
             for future in [pool.submit(one, s) for s in todo]:
                 future.result()
-    return {s.name: records[s.name] for s in specs}
+    return {s.name: records[s.name] for s in specs if s.name in records}
