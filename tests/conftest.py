@@ -100,6 +100,40 @@ def run_riser(case: Path, params, timeout: float = 600):
     return case, params, read_riser(case), result
 
 
+def assert_restart_continues(folder: Path, params, ranks: int = 1) -> None:
+    """Run the riser of ``params`` to its end in one go, and again to its
+    first write and restarted from it (startFrom latestTime, the random
+    state read back): after the restart riser.dat is the continuous run's
+    to round-off (the template's writePrecision 12)."""
+    from foamlib import FoamFile
+
+    from dsmcparcel.riser import write_riser_case
+
+    half = params.write_interval
+    continuous, restart = folder / "continuous", folder / "restart"
+    write_riser_case(continuous, params)
+    if ranks > 1:
+        run_foam(continuous, "decomposePar", timeout=300)
+    shutil.copytree(continuous, restart)
+    run_foam(continuous, "dsmcParcelFoam", timeout=600, parallel=ranks)
+    with FoamFile(restart / "system" / "controlDict") as control:
+        control["endTime"] = half
+    run_foam(restart, "dsmcParcelFoam", timeout=600, parallel=ranks)
+    with FoamFile(restart / "system" / "controlDict") as control:
+        control["endTime"] = params.end_time
+        control["startFrom"] = "latestTime"
+    log = run_foam(restart, "dsmcParcelFoam", timeout=600, parallel=ranks).log
+    assert "continuing the stored random sequence" in log
+    whole = read_riser(continuous)
+    path = restart / "postProcessing" / "dsmcParcelFoam" / f"{half:g}" / "riser.dat"
+    second = np.genfromtxt(path, usecols=range(9), names=whole.dtype.names)
+    tail = whole[whole["time"] > half + 1e-9]
+    assert len(second) == len(tail) >= 5
+    np.testing.assert_allclose(second["time"], tail["time"], rtol=1e-12)
+    for name in ("dpdz", "particle", "slip"):
+        np.testing.assert_allclose(second[name], tail[name], rtol=1e-8, err_msg=name)
+
+
 def report(name: str, error: float, wall_time: float, **extra: float) -> None:
     """Print a verification result: the error and the wall time it took."""
     details = "".join(f" {k}={v:.6g}" for k, v in extra.items())

@@ -20,7 +20,7 @@ def test_the_study_runs_analyses_and_compares(tmp_path, capsys):
     assert main([*TINY, "--runs", str(runs), "--results", str(results), "--progress-interval", "1000"]) == 0
     wall = time.perf_counter() - start
     record = json.loads((results / "record.json").read_text())
-    assert record["runs_finished"] == ["2d-seed1", "2d-seed2", "3d"] and record["runs_missing"] == []
+    assert record["runs_finished"] == ["2d-seed1", "2d-seed2", "3d", "3d-seed2"] and record["runs_missing"] == []
     three_d = json.loads((results / "runs" / "3d.json").read_text())
     assert three_d["analysis_grid"]["nx"] == 4 and three_d["record"]["spec"]["params"]["nx"] == 4
     for key in COMPARED:
@@ -31,11 +31,11 @@ def test_the_study_runs_analyses_and_compares(tmp_path, capsys):
     report("dimension study, tiny matrix", 0.0, wall)
     capsys.readouterr()
     assert main([*TINY, "--runs", str(runs), "--results", str(results), "--progress-interval", "1000"]) == 0
-    assert "3 finished, 0 to run" in capsys.readouterr().out
+    assert "4 finished, 0 to run" in capsys.readouterr().out
 
 
 def test_the_3d_run_matches_the_2d_box_and_cells():
-    two, _, three = dimension_specs()
+    two, _, three, _ = dimension_specs()
     assert (two.params.ny, two.params.nz, two.params.nx) == (24, 30, 1)
     assert (three.params.nx, three.params.ny, three.params.nz) == (24, 24, 30)
     assert three.params.box.dx == two.params.box.dx == 2.5e-3

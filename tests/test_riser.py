@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
-from conftest import mixture_weight, momentum_balance, read_lagrangian, read_riser, report, run_foam, run_riser, tree_digest
+from conftest import (assert_restart_continues, mixture_weight, momentum_balance, read_lagrangian, read_riser, report,
+                      run_foam, run_riser, tree_digest)
 
 G = 9.81
 
@@ -104,32 +105,9 @@ def test_restart_continues_the_run(tmp_path, ranks):
     lost at every start (ddt(alphac) = 0 in the first step; 7.5e-4), and
     in parallel every processor read processor 0's random state, since the
     cloud's output properties are a global dictionary (8e-5)."""
-    from foamlib import FoamFile
-
     params = small_riser(solid_fraction=0.004, fluctuation_velocity=0.05, end_time=0.06, write_interval=0.03,
                          forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu")
-    continuous, restart = tmp_path / "continuous", tmp_path / "restart"
-    write_riser_case(continuous, params)
-    if ranks > 1:
-        run_foam(continuous, "decomposePar", timeout=300)
-    shutil.copytree(continuous, restart)
-    run_foam(continuous, "dsmcParcelFoam", timeout=300, parallel=ranks)
-    with FoamFile(restart / "system" / "controlDict") as control:
-        control["endTime"] = 0.03
-    run_foam(restart, "dsmcParcelFoam", timeout=300, parallel=ranks)
-    with FoamFile(restart / "system" / "controlDict") as control:
-        control["endTime"] = 0.06
-        control["startFrom"] = "latestTime"
-    log = run_foam(restart, "dsmcParcelFoam", timeout=300, parallel=ranks).log
-    assert "continuing the stored random sequence" in log
-    whole = read_riser(continuous)
-    path = restart / "postProcessing" / "dsmcParcelFoam" / "0.03" / "riser.dat"
-    second = np.genfromtxt(path, usecols=range(9), names=whole.dtype.names)
-    tail = whole[whole["time"] > 0.03 + 1e-9]
-    assert len(second) == len(tail) >= 5
-    np.testing.assert_allclose(second["time"], tail["time"], rtol=1e-12)
-    for name in ("dpdz", "particle", "slip"):
-        np.testing.assert_allclose(second[name], tail[name], rtol=1e-8, err_msg=name)
+    assert_restart_continues(tmp_path, params, ranks)
 
 
 def test_parcels_crossing_several_processor_faces_in_one_step(tmp_path):

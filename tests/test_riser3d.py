@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from conftest import mixture_weight, momentum_balance, read_riser, report, run_foam
+from conftest import assert_restart_continues, mixture_weight, momentum_balance, read_riser, report, run_foam
 from dsmcparcel.cloudcase import parcel_positions
 from dsmcparcel.initcloud import write_initial_cloud
 from dsmcparcel.lagrangian import read_parcel_field
@@ -169,25 +169,7 @@ def test_3d_restart_continues_the_run(tmp_path):
     restart from a written time continues the run to round-off."""
     params = riser_3d(solid_fraction=0.004, fluctuation_velocity=0.05, end_time=0.04, write_interval=0.02,
                       forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu")
-    continuous, restart = tmp_path / "continuous", tmp_path / "restart"
-    write_riser_case(continuous, params)
-    shutil.copytree(continuous, restart)
-    run_foam(continuous, "dsmcParcelFoam", timeout=600)
-    with FoamFile(restart / "system" / "controlDict") as control:
-        control["endTime"] = 0.02
-    run_foam(restart, "dsmcParcelFoam", timeout=600)
-    with FoamFile(restart / "system" / "controlDict") as control:
-        control["endTime"] = 0.04
-        control["startFrom"] = "latestTime"
-    log = run_foam(restart, "dsmcParcelFoam", timeout=600).log
-    assert "continuing the stored random sequence" in log
-    whole = read_riser(continuous)
-    path = restart / "postProcessing" / "dsmcParcelFoam" / "0.02" / "riser.dat"
-    second = np.genfromtxt(path, usecols=range(9), names=whole.dtype.names)
-    tail = whole[whole["time"] > 0.02 + 1e-9]
-    assert len(second) == len(tail) >= 5
-    for name in ("dpdz", "particle", "slip"):
-        np.testing.assert_allclose(second[name], tail[name], rtol=1e-8, err_msg=name)
+    assert_restart_continues(tmp_path, params)
 
 
 def test_report_reads_a_3d_case_and_says_so(uniform_3d):

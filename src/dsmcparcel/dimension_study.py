@@ -7,14 +7,16 @@ parcels per cell and collision time-step limit, run for 200 relaxation
 times tau_R and sampled every tau_R/2:
 
 * ``2d-seed1``, ``2d-seed2``: seed 000's one-cell-thick box (24 x 30 cells);
-* ``3d``: the same box 60 mm deep (24 x 24 x 30 cells), triply periodic.
+* ``3d``, ``3d-seed2``: the same box 60 mm deep (24 x 24 x 30 cells),
+  triply periodic.
 
 Each run's statistics come from its steady window (dsmcparcel.runstats:
 batch means, the transient cut by MSER and at least 70 tau_R), the 3D
 run's clusters from its y-z sections as in 2D (dsmcparcel.clusters3d).
 The comparison is of slip, normalised and relative variance, clustering
-degree and d_cl, 3D against the two 2D runs' mean, each difference with
-its 95 % interval (the intervals combined in quadrature).  The normalised
+degree and d_cl, the mean of the 3D seeds against the mean of the 2D
+seeds, each difference with its 95 % interval (the intervals combined in
+quadrature).  The normalised
 variance compares like for like at equal parcels per cell; the relative
 variance var(alpha_p)/mean^2 does not depend on them once clusters form.
 
@@ -62,7 +64,7 @@ COMPARED = {"slip_velocity": "slip velocity (m/s)", "normalised_variance": "norm
 
 def dimension_specs(relaxation_times: float = 200.0, cell: float = CELL, width: float = WIDTH,
                     height: float = HEIGHT, parcels_per_cell: float = PARCELS_PER_CELL) -> list[RunSpec]:
-    """The study's runs: two 2D seeds and one 3D box, the 3D box as deep as it is wide."""
+    """The study's runs: two 2D seeds and two 3D ones, the 3D box as deep as it is wide."""
     if not relaxation_times > 0:
         raise SweepError(f"{STUDY}: the run length must be positive, not {relaxation_times:g} tau_R")
     ny, nz = round(width / cell), round(height / cell)
@@ -82,7 +84,7 @@ def dimension_specs(relaxation_times: float = 200.0, cell: float = CELL, width: 
                                                       parcels=int(round(parcels_per_cell * nx * ny * nz)))
         return RunSpec(name, params, snapshot)
 
-    return [spec("2d-seed1", 1, 1), spec("2d-seed2", 1, 2), spec("3d", ny, 1)]
+    return [spec("2d-seed1", 1, 1), spec("2d-seed2", 1, 2), spec("3d", ny, 1), spec("3d-seed2", ny, 2)]
 
 
 def _value(result: dict[str, Any], key: str) -> tuple[float, float]:
@@ -95,24 +97,30 @@ def _value(result: dict[str, Any], key: str) -> tuple[float, float]:
     return number("value"), number("ci95")
 
 
+def _mean_of(results: Sequence[dict[str, Any]], key: str) -> dict[str, float]:
+    """The mean of the seeds' values and its 95 % interval (theirs in quadrature, over their count)."""
+    values = np.array([_value(r, key) for r in results])
+    return {"value": float(values[:, 0].mean()), "ci95": float(np.sqrt(np.sum(values[:, 1] ** 2)) / len(values))}
+
+
 def _comparison(per_run: dict[str, dict[str, Any]]) -> dict[str, Any]:
-    """3D against the mean of the 2D runs, each with its 95 % interval."""
+    """The 3D seeds' mean against the 2D seeds', each with its 95 % interval."""
     two_d = [r for name, r in per_run.items() if name.startswith("2d")]
-    three_d = per_run.get("3d")
+    three_d = [r for name, r in per_run.items() if name.startswith("3d")]
     out: dict[str, Any] = {}
     for key in COMPARED:
         row: dict[str, Any] = {"runs": {name: dict(zip(("value", "ci95"), _value(r, key), strict=True))
                                         for name, r in per_run.items()}}
         if two_d:
-            values = np.array([_value(r, key) for r in two_d])
-            mean = float(values[:, 0].mean())
-            ci = float(np.sqrt(np.sum(values[:, 1] ** 2)) / len(values))
-            row["2d_mean"] = {"value": mean, "ci95": ci}
-            if three_d is not None:
-                v3, c3 = _value(three_d, key)
-                diff, diff_ci = v3 - mean, math.hypot(c3, ci)
-                row["3d_minus_2d"] = {"value": diff, "ci95": diff_ci, "ratio": v3 / mean if mean else math.nan,
-                                      "significant": bool(abs(diff) > diff_ci)}  # False when either is NaN
+            row["2d_mean"] = _mean_of(two_d, key)
+        if three_d:
+            row["3d_mean"] = _mean_of(three_d, key)
+        if two_d and three_d:
+            two, three = row["2d_mean"], row["3d_mean"]
+            diff, diff_ci = three["value"] - two["value"], math.hypot(three["ci95"], two["ci95"])
+            row["3d_minus_2d"] = {"value": diff, "ci95": diff_ci,
+                                  "ratio": three["value"] / two["value"] if two["value"] else math.nan,
+                                  "significant": bool(abs(diff) > diff_ci)}  # False when either is NaN
         out[key] = row
     return out
 
@@ -138,7 +146,7 @@ def _verdict(comparison: dict[str, Any]) -> list[str]:
         d = comparison[key].get("3d_minus_2d")
         if d is None:
             continue
-        two = comparison[key]["2d_mean"]
+        two, three = comparison[key]["2d_mean"], comparison[key]["3d_mean"]
         if not (math.isfinite(d["value"]) and math.isfinite(d["ci95"])):
             word = "not measured in both (no V clusters, or too few batches)"
         elif d["significant"]:
@@ -146,7 +154,7 @@ def _verdict(comparison: dict[str, Any]) -> list[str]:
         else:
             word = "no difference beyond the intervals"
         lines.append(f"| {label} | {two['value']:.4g} ± {two['ci95']:.2g} | "
-                     f"{comparison[key]['runs']['3d']['value']:.4g} ± {comparison[key]['runs']['3d']['ci95']:.2g} | "
+                     f"{three['value']:.4g} ± {three['ci95']:.2g} | "
                      f"{d['value']:+.3g} ± {d['ci95']:.2g} ({d['ratio']:.3g}x) | {word} |")
     return lines
 
@@ -183,7 +191,8 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
         "Each run's numbers are in `runs/<name>.json`, with its parameters, seed, commit and wall time.", "",
         f"Runs finished: {', '.join(sorted(per_run)) or 'none'}; missing: "
         f"{', '.join(document['runs_missing']) or 'none'}.", "",
-        "| statistic | 2D (mean of the seeds) | 3D | 3D - 2D | verdict |", "|---|---|---|---|---|",
+        "| statistic | 2D (mean of the seeds) | 3D (mean of the seeds) | 3D - 2D | verdict |",
+        "|---|---|---|---|---|",
         *_verdict(comparison), "",
         "| run | wall time (h) | window (tau_R) |", "|---|---|---|",
         *[f"| {name} | {r['wall_time'] / 3600:.2f} | {r['window']['length_tau_R']:.0f} |"

@@ -28,6 +28,7 @@ __all__ = [
     "cluster_size_vs_relaxation_distance",
     "cluster_size_vs_solid_fraction",
     "flow_field",
+    "histogram",
     "particle_size_comparison",
     "slip_history",
     "solid_fraction_maps",
@@ -342,20 +343,30 @@ def slip_history(
     return _save(figure, path, dpi)
 
 
+def histogram(
+    values: np.ndarray, path: Path | str, *, xlabel: str, empty: str, colour: str, bins: int = 12,
+    title: str = "", size_px: tuple[int, int] = (800, 500), dpi: int = 100,
+) -> Path:  # fmt: skip
+    """A histogram of values pooled over the written times of a run; ``empty`` says why there are none."""
+    figure = _figure(size_px, dpi)
+    ax = figure.subplots()
+    values = np.asarray(values, dtype=np.float64)
+    if values.size:
+        ax.hist(values, bins=bins, color=colour, edgecolor="k")
+    else:
+        ax.text(0.5, 0.5, empty, transform=ax.transAxes, ha="center")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("clusters (all written times)")
+    if title:
+        ax.set_title(title)
+    return _save(figure, path, dpi)
+
+
 def cluster_size_distribution(
     sizes: np.ndarray, path: Path | str, *, bins: int = 12, title: str = "",
     size_px: tuple[int, int] = (800, 500), dpi: int = 100,
 ) -> Path:  # fmt: skip
     """Histogram of d_cl pooled over the written times of a run."""
-    figure = _figure(size_px, dpi)
-    ax = figure.subplots()
-    sizes = np.asarray(sizes, dtype=np.float64)
-    if sizes.size:
-        ax.hist(sizes * 1e3, bins=bins, color="tab:green", edgecolor="k")
-    else:
-        ax.text(0.5, 0.5, "no V-shaped clusters", transform=ax.transAxes, ha="center")
-    ax.set_xlabel(r"cluster size $d_{cl}$ (mm)")
-    ax.set_ylabel("clusters (all written times)")
-    if title:
-        ax.set_title(title)
-    return _save(figure, path, dpi)
+    return histogram(np.asarray(sizes, dtype=np.float64) * 1e3, path, xlabel=r"cluster size $d_{cl}$ (mm)",
+                     empty="no V-shaped clusters", colour="tab:green", bins=bins, title=title, size_px=size_px,
+                     dpi=dpi)

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pyvista as pv
 
-from .figures import _figure, _save
+from .figures import histogram
 
 __all__ = ["cluster_isosurface", "region_size_distribution"]
 
@@ -50,15 +50,6 @@ def region_size_distribution(
     size_px: tuple[int, int] = (800, 500), dpi: int = 100,
 ) -> Path:
     """Histogram of the clusters' equivalent diameters (6 V/pi)^(1/3), pooled over the written times."""
-    figure = _figure(size_px, dpi)
-    ax = figure.subplots()
     diameters = np.cbrt(6 * np.asarray(volumes, dtype=np.float64) / np.pi)
-    if diameters.size:
-        ax.hist(diameters * 1e3, bins=bins, color="tab:purple", edgecolor="k")
-    else:
-        ax.text(0.5, 0.5, "no clusters", transform=ax.transAxes, ha="center")
-    ax.set_xlabel(r"cluster equivalent diameter $(6V/\pi)^{1/3}$ (mm)")
-    ax.set_ylabel("clusters (all written times)")
-    if title:
-        ax.set_title(title)
-    return _save(figure, path, dpi)
+    return histogram(diameters * 1e3, path, xlabel=r"cluster equivalent diameter $(6V/\pi)^{1/3}$ (mm)",
+                     empty="no clusters", colour="tab:purple", bins=bins, title=title, size_px=size_px, dpi=dpi)
