@@ -27,7 +27,7 @@ from .openfoam import run_application
 
 __all__ = ["CREATE_PATCH_DICT", "GmshError", "write_gmsh_box"]
 
-#: The pairs: (name, neighbour, axis, at the upper end): the blockMesh box's names
+#: The cyclic pairs (the patch at 0, its partner at the far end, the axis): the blockMesh box's names
 _PAIRS = (("front", "back", 0), ("left", "right", 1), ("bottom", "top", 2))
 
 CREATE_PATCH_DICT = Path("system") / "createPatchDict"
