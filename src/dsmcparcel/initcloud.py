@@ -197,8 +197,7 @@ def write_initial_cloud(case: Path, time_name: str = "0") -> Path:
     x = rng.uniform(0, box.depth, n) if box.is_3d else np.full(n, 0.5 * box.dx)
     positions = np.column_stack([x, y, z])
     velocity = rng.normal(0.0, spec.fluctuation_velocity, (n, 3)) + np.asarray(spec.mean_velocity)
-    cells = box.cell_of(y, z, x) if box.is_3d else box.cell_of(y, z)
-    write_cloud(case, time_name, positions, cells, velocity, spec.diameter, rho, particles_per_parcel)
+    write_cloud(case, time_name, positions, box.cell_of(y, z, x), velocity, spec.diameter, rho, particles_per_parcel)
     convert_to_coordinates(case, time_name)
     mark_complete(case / time_name)
     return case / time_name / "lagrangian" / "cloud"

@@ -176,8 +176,8 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
         t_start = max(mser, min(MIN_TRANSIENT_TAU_R * tau_r, 0.5 * t[-1]))
     window = t >= t_start
     tw = t[window]
-    nx = getattr(params, "nx", 1)
-    n_cells = nx * params.ny * params.nz
+    box = params.box
+    nx, n_cells = box.nx, box.n_cells
     # var(alphap)/mean^2: the normalised variance times the Poisson value's
     # (1 - 1/n_cells)/ppc; once clusters form it is set by them, while the
     # normalised variance grows with the parcels per cell by its definition
@@ -192,13 +192,12 @@ def run_statistics(case: Path, params: Any, *, n_batches: int = 10, t_start: flo
               for name, column in (("normalised_variance", "normalisedVariance"), ("slip_velocity", "slip"))}
     limits, counts = np.unique(riser["deltaTLimit"][window], return_counts=True)
 
-    depth = getattr(params, "depth", None)
     snaps = read_snapshots(case, params.ny, params.nz, params.width, params.height, t_min=t_start,
-                           nx=nx, depth=depth)
+                           nx=nx, depth=box.depth)
     max_alphap = max((float(s.alphap.max()) for s in snaps), default=math.nan)
     snaps = [coarsened(s, coarsen) for s in snaps]
     dy, dz = coarsen * params.width / params.ny, coarsen * params.height / params.nz
-    dx = coarsen * (depth if depth is not None else nx * params.width / params.ny) / nx
+    dx = coarsen * box.dx
     # clusters per unit area of the y-z plane (in 3D: of all its sections, nx / coarsen of them)
     area = params.width * params.height * max(nx // coarsen, 1)
     ts, degree, per_area = [], [], []
