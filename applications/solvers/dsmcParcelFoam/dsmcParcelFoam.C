@@ -40,7 +40,6 @@ Description
 #include "processorCyclicPolyPatch.H"
 #include "OFstream.H"
 #include "clockTime.H"
-#include "maxCollisionFrequency.H"
 #include "staticReconstruct.H"
 #include "voidFractionClipping.H"
 #include "completeTimes.H"
@@ -94,7 +93,7 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
-        #include "setDeltaT.H"
+        #include "limitTimeStep.H"
 
         ++runTime;
 
@@ -160,8 +159,8 @@ int main(int argc, char *argv[])
             }
         }
 
-        addProfiling(parcelSumsProf, "dsmcParcelFoam::conserveDragMomentum");
-        #include "conserveDragMomentum.H"
+        addProfiling(parcelSumsProf, "dsmcParcelFoam::returnDragMomentum");
+        #include "returnDragMomentum.H"
         endProfiling(parcelSumsProf);
 
         addProfiling(statsProf, "dsmcParcelFoam::riserStatistics");
@@ -172,7 +171,7 @@ int main(int argc, char *argv[])
 
         if (runTime.writeTime())
         {
-            #include "updateParticleVelocity.H"
+            cloud.meanParticleVelocity(Up);
             voidFraction.report();
         }
 

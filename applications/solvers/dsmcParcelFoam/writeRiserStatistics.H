@@ -25,7 +25,7 @@ License
         gSum(alphac.primitiveField()*(Uc.primitiveField() & flowDirection)*V)
        /gSum(alphac.primitiveField()*V);
 
-    // parcelMass, parcelMomentum: summed in conserveDragMomentum.H
+    // parcelMass, parcelMomentum: summed in returnDragMomentum.H
     const scalar particleMeanU =
         (parcelMomentum & flowDirection)/max(parcelMass, VSMALL);
 

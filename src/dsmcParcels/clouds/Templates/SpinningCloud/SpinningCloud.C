@@ -15,7 +15,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "SpinningCloud.H"
-#include "clockTime.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -30,6 +30,35 @@ void Foam::SpinningCloud<CloudType>::setModels()
             *this
         ).ptr()
     );
+}
+
+
+template<class CloudType>
+void Foam::SpinningCloud<CloudType>::setParcelForces(const bool report)
+{
+    parcelForces_.reset
+    (
+        new parcelForceListType
+        (
+            this->forces(),
+            this->solution().dict().template getOrDefault<bool>
+            (
+                "fastForces",
+                true
+            )
+        )
+    );
+
+    if (report)
+    {
+        Info<< "    " << this->name() << ": particle forces "
+            << (
+                   parcelForces_->direct()
+                 ? "called directly (seed forces)"
+                 : "through ParticleForceList"
+               )
+            << endl;
+    }
 }
 
 
@@ -82,41 +111,8 @@ void Foam::SpinningCloud<CloudType>::checkParcels() const
 
 
 template<class CloudType>
-void Foam::SpinningCloud<CloudType>::checkParcelCount
-(
-    const parcelSums& sums
-) const
-{
-    if (sums.nParcels != this->size())
-    {
-        FatalErrorInFunction
-            << "Cloud " << this->name() << " on processor "
-            << Pstream::myProcNo() << " counts " << this->size()
-            << " parcels but " << sums.nParcels << " are linked in its"
-            << " list: the parcel list is broken, stopping before the"
-            << " parcels are written" << exit(FatalError);
-    }
-}
-
-
-template<class CloudType>
-void Foam::SpinningCloud<CloudType>::sumParcels(parcelSums& sums) const
-{
-    sums.reset(this->mesh().nCells());
-    for (const parcelType& p : *this)
-    {
-        sums.add(p);
-    }
-    checkParcelCount(sums);
-    sums.reduce();
-}
-
-
-template<class CloudType>
 void Foam::SpinningCloud<CloudType>::cloudReset(SpinningCloud<CloudType>& c)
 {
-    sumsValid_ = false;
-    pendingUCorrection_.clear();
     CloudType::cloudReset(c);
     torqueModel_.reset(c.torqueModel_.ptr());
 }
@@ -138,56 +134,12 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(cloudName, rho, U, mu, g, false),
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
-    cacheTetGeometry_
-    (
-        this->solution().dict().template getOrDefault<bool>
-        (
-            "cacheTetGeometry",
-            true
-        )
-    ),
-    tetCache_(nullptr),
-    seedForces_(nullptr),
-    reorderInterval_
-    (
-        this->solution().dict().template getOrDefault<label>
-        (
-            "reorderInterval",
-            100
-        )
-    ),
-    lastReorderIndex_(-1),
-    reorderAfterWrite_(false),
-    sums_(),
-    sumsValid_(false),
-    pendingUCorrection_()
+    parcelForces_(nullptr)
 {
-    if (reorderInterval_ < 0)
-    {
-        FatalIOErrorInFunction(this->solution().dict())
-            << "reorderInterval must be 0 (never) or a positive number of"
-            << " time steps, not " << reorderInterval_
-            << exit(FatalIOError);
-    }
-
     if (this->solution().active())
     {
         setModels();
-
-        if
-        (
-            this->solution().dict().template getOrDefault<bool>
-            (
-                "fastForces",
-                true
-            )
-        )
-        {
-            seedForces_.reset(SeedForceList<CloudType>::New(this->forces()));
-        }
-        Info<< "    " << cloudName << ": particle forces "
-            << (seedForces_.valid() ? "called directly (seed forces)" : "through ParticleForceList")
-            << endl;
+        setParcelForces(true);
 
         if (readFields)
         {
@@ -210,16 +162,10 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(c, name),
     cloudCopyPtr_(nullptr),
     torqueModel_(c.torqueModel_->clone()),
-    cacheTetGeometry_(c.cacheTetGeometry_),
-    tetCache_(nullptr),
-    seedForces_(nullptr),
-    reorderInterval_(c.reorderInterval_),
-    lastReorderIndex_(c.lastReorderIndex_),
-    reorderAfterWrite_(c.reorderAfterWrite_),
-    sums_(),
-    sumsValid_(false),
-    pendingUCorrection_()
-{}
+    parcelForces_(nullptr)
+{
+    setParcelForces(false);
+}
 
 
 template<class CloudType>
@@ -233,100 +179,162 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(mesh, name, c),
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
-    cacheTetGeometry_(c.cacheTetGeometry_),
-    tetCache_(nullptr),
-    seedForces_(nullptr),
-    reorderInterval_(c.reorderInterval_),
-    lastReorderIndex_(c.lastReorderIndex_),
-    reorderAfterWrite_(c.reorderAfterWrite_),
-    sums_(),
-    sumsValid_(false),
-    pendingUCorrection_()
+    parcelForces_(nullptr)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-const Foam::tmp<Foam::volScalarField>
-Foam::SpinningCloud<CloudType>::theta() const
+Foam::vector Foam::SpinningCloud<CloudType>::returnDragMomentum
+(
+    const volVectorField& Uc
+)
 {
-    tmp<volScalarField> ttheta
-    (
-        new volScalarField
+    vector momentumGiven(Zero);
+
+    if (this->solution().coupled() && this->solution().semiImplicit("U"))
+    {
+        // The gas took -UCoeff (U_new - U_old)/(V dt) per cell (cloud.SU,
+        // semi-implicit); the correction is of the order of dt/tau_p times
+        // the gas velocity change of the step
+        const fvMesh& mesh = this->mesh();
+        const vectorField dUc
         (
-            IOobject
-            (
-                this->name() + ":theta",
-                this->db().time().timeName(),
-                this->db(),
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            this->mesh(),
-            dimensionedScalar(dimless, Zero),
-            extrapolatedCalculatedFvPatchScalarField::typeName
-        )
-    );
-    volScalarField& theta = ttheta.ref();
+            Uc.primitiveField() - Uc.oldTime().primitiveField()
+        );
+        const scalarField& UCoeff = this->UCoeff().field();
+        const parcelSums& sums = this->sums();
+        const scalarField& cellMass = sums.cellMass;
 
-    if (sumsValid_)
-    {
-        theta.primitiveFieldRef() = sums_.cellVolume;
-    }
-    else
-    {
-        parcelSums sums;
-        sumParcels(sums);
-        theta.primitiveFieldRef() = sums.cellVolume;
-    }
+        vectorField dUp(mesh.nCells(), Zero);
 
-    theta.primitiveFieldRef() /= this->mesh().V();
-    theta.correctBoundaryConditions();
-
-    return ttheta;
-}
-
-
-template<class CloudType>
-const Foam::parcelSums& Foam::SpinningCloud<CloudType>::sums()
-{
-    if (!sumsValid_)
-    {
-        sumParcels(sums_);
-        sumsValid_ = true;
-    }
-    return sums_;
-}
-
-
-template<class CloudType>
-void Foam::SpinningCloud<CloudType>::correctVelocities(const vectorField& dUp)
-{
-    if (pendingUCorrection_.empty())
-    {
-        pendingUCorrection_ = dUp;
-    }
-    else
-    {
-        pendingUCorrection_ += dUp;
-    }
-}
-
-
-template<class CloudType>
-void Foam::SpinningCloud<CloudType>::applyVelocityCorrection()
-{
-    if (pendingUCorrection_.size())
-    {
-        for (parcelType& p : *this)
+        // The parcels get all the momentum the gas took, UCoeff*dUc summed
+        // over the cells.  A cell whose parcels all left it during the step
+        // (UCoeff from their first sub-steps, no mass at the end) hands its
+        // share to the parcels of its face neighbours, shared by mass, or
+        // where they are empty too, to all parcels.  Dropping it lost
+        // momentum in proportion to the empty cells: 1.6e-3 of the weight
+        // in a step at 10 parcels per cell, several weights in stiff
+        // coupling (issue 16).  An empty cell's dUp reaches no parcel.
+        const labelListList& cellCells = mesh.cellCells();
+        vector unplaced(Zero);
+        forAll(dUp, celli)
         {
-            p.U() += pendingUCorrection_[p.cell()];
+            const vector momentum = UCoeff[celli]*dUc[celli];
+            momentumGiven += momentum;
+            if (cellMass[celli] > 0)
+            {
+                dUp[celli] += momentum/cellMass[celli];
+                continue;
+            }
+            if (UCoeff[celli] <= 0)
+            {
+                continue;
+            }
+            scalar neighbourMass = 0;
+            for (const label nbr : cellCells[celli])
+            {
+                neighbourMass += cellMass[nbr];
+            }
+            if (neighbourMass > 0)
+            {
+                for (const label nbr : cellCells[celli])
+                {
+                    dUp[nbr] += momentum/neighbourMass;
+                }
+            }
+            else
+            {
+                unplaced += momentum;
+            }
         }
-        pendingUCorrection_.clear();
-        sumsValid_ = false;
+        reduce(unplaced, sumOp<vector>());
+        if (magSqr(unplaced) > 0 && sums.mass > 0)
+        {
+            dUp += unplaced/sums.mass;
+        }
+        reduce(momentumGiven, sumOp<vector>());
+
+        this->correctVelocities(dUp);
     }
+
+    if (this->db().time().writeTime())
+    {
+        this->applyVelocityCorrection();
+    }
+
+    return momentumGiven;
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::SpinningCloud<CloudType>::maxCollisionFrequency()
+{
+    // Maxwellian estimate nu = n pi d^2 <g> = 4 n d^2 sqrt(pi theta), with
+    // n the physical number density and theta the one-component velocity
+    // variance of the particles in the cell; nu dt is the mean of Eq. 1's
+    // P_i.  The pending velocity change dU of a cell (the drag-momentum
+    // return) shifts the cell's sums exactly: sum n (U + dU) = nU + n dU,
+    // sum n |U + dU|^2 = nU2 + 2 dU.nU + n |dU|^2.
+    const parcelSums& sums = this->sums();
+    const scalarField& V = this->mesh().V();
+    const vectorField& pendingU = this->pendingVelocityCorrection();
+
+    if (!sums.collisionMoments)
+    {
+        FatalErrorInFunction
+            << "cloud " << this->name() << ": the collision frequency needs"
+            << " a stochastic collision model" << exit(FatalError);
+    }
+
+    scalar nuMax = 0;
+    forAll(sums.cellParticles, celli)
+    {
+        const scalar n = sums.cellParticles[celli];
+        if (n > 0)
+        {
+            vector nU = sums.cellParticlesU[celli];
+            scalar nU2 = sums.cellParticlesU2[celli];
+            if (pendingU.size())
+            {
+                const vector& dU = pendingU[celli];
+                nU2 += 2*(dU & nU) + n*magSqr(dU);
+                nU += n*dU;
+            }
+            const vector Umean = nU/n;
+            const scalar theta = max(nU2/n - magSqr(Umean), 0)/3;
+            const scalar d2 = sums.cellParticlesD2[celli]/n;
+            const scalar nDensity = n/V[celli];
+
+            nuMax = max
+            (
+                nuMax,
+                4*nDensity*d2*Foam::sqrt(constant::mathematical::pi*theta)
+            );
+        }
+    }
+
+    return returnReduce(nuMax, maxOp<scalar>());
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::SpinningCloud<CloudType>::minRelaxationTime
+(
+    const scalar mu
+)
+{
+    return this->sums().minRhoD2/(18*mu);
+}
+
+
+template<class CloudType>
+void Foam::SpinningCloud<CloudType>::meanParticleVelocity(volVectorField& Up)
+{
+    const parcelSums& sums = this->sums();
+    Up.primitiveFieldRef() = sums.cellParticlesU/max(sums.cellParticles, VSMALL);
+    Up.correctBoundaryConditions();
 }
 
 
@@ -356,17 +364,7 @@ void Foam::SpinningCloud<CloudType>::evolve()
 {
     if (this->solution().canEvolve())
     {
-        // Parcels injected before the motion must not receive the
-        // pending correction of the cell they are injected in
-        bool injecting = this->surfaceFilm().active();
-        forAll(this->injectors(), i)
-        {
-            injecting = injecting || this->injectors()[i].active();
-        }
-        if (injecting)
-        {
-            applyVelocityCorrection();
-        }
+        this->applyVelocityCorrectionBeforeInjection();
 
         typename parcelType::trackingData td(*this);
         this->solve(*this, td);
@@ -382,300 +380,19 @@ void Foam::SpinningCloud<CloudType>::motion
     typename parcelType::trackingData& td
 )
 {
-    const polyMesh& mesh = this->mesh();
-
-    if (!cacheTetGeometry_ || mesh.moving())
-    {
-        tetCache_.clear();
-    }
-    else if (!tetCache_.valid() || mesh.changing())
-    {
-        tetCache_.reset(new stationaryTetCache(mesh));
-
-        Info<< "    " << this->name() << ": tracking inside tets with the"
-            << " stored tet geometry (" << tetCache_->bytes()/1048576.0
-            << " MiB; cacheTetGeometry false to use the general path only)"
-            << endl;
-    }
-
-    // Parcels in cell order (static meshes): at the first motion of a
-    // run, after each write of the cloud and every reorderInterval time
-    // steps (absolute time indices), so that a restart from any written
-    // time reorders exactly as the continuous run did
-    const bool staticMesh = !mesh.moving() && !mesh.changing();
-    const label timeIndex = this->db().time().timeIndex();
-    if
-    (
-        reorderInterval_ > 0
-     && staticMesh
-     && (
-            lastReorderIndex_ < 0
-         || reorderAfterWrite_
-         || timeIndex % reorderInterval_ == 0
-        )
-    )
-    {
-        const clockTime clock;
-        const label nMoved = reorderParcelsByCell(*this, mesh.nCells());
-        this->updateCellOccupancy();
-        lastReorderIndex_ = timeIndex;
-        reorderAfterWrite_ = false;
-
-        Info<< "    " << this->name() << ": parcels put in cell order ("
-            << returnReduce(nMoved, sumOp<label>()) << " moved, "
-            << clock.elapsedTime() << " s)" << endl;
-    }
-
-    sumsValid_ = false;
-
     torqueModel_->cacheFields(true);
-    if (staticMesh)
-    {
-        // KinematicCloud::motion with moveParcels for Cloud::move
-        td.part() = parcelType::trackingData::tpLinearTrack;
-        moveParcels(cloud, td, this->solution().trackTime());
-        this->updateCellOccupancy();
-    }
-    else
-    {
-        applyVelocityCorrection();
-        CloudType::motion(cloud, td);
-    }
+    CloudType::motion(cloud, td);
     torqueModel_->cacheFields(false);
-}
-
-
-template<class CloudType>
-template<class TrackCloudType>
-void Foam::SpinningCloud<CloudType>::moveParcels
-(
-    TrackCloudType& cloud,
-    typename parcelType::trackingData& td,
-    const scalar trackTime
-)
-{
-    // As Cloud::move (v1912), operation for operation on each parcel
-    const polyBoundaryMesh& pbm = this->pMesh().boundaryMesh();
-    const globalMeshData& pData = this->pMesh().globalData();
-    const labelList& procPatches = pData.processorPatches();
-    const labelList& procPatchNeighbours = pData.processorPatchNeighbours();
-    const labelList& neighbourProcs = pData[Pstream::myProcNo()];
-
-    labelList neighbourProcIndices(Pstream::nProcs(), -1);
-    forAll(neighbourProcs, i)
-    {
-        neighbourProcIndices[neighbourProcs[i]] = i;
-    }
-
-    List<IDLList<parcelType>> particleTransferLists(neighbourProcs.size());
-    List<DynamicList<label>> patchIndexTransferLists(neighbourProcs.size());
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-
-    // Parcels received in the last exchange, still to be tracked
-    IDLList<parcelType> received;
-    bool firstPass = true;
-
-    // The pending velocity correction is given in the first pass, before
-    // each parcel moves out of its cell
-    const vectorField pendingU(std::move(pendingUCorrection_));
-    pendingUCorrection_.clear();
-
-    // Nothing changes the parcels after the tracking but a collision
-    // model: without one, the step's sums are taken here
-    const bool sumHere = !this->stochasticCollision().active();
-    if (sumHere)
-    {
-        sums_.reset(this->mesh().nCells());
-    }
-
-    while (true)
-    {
-        particleTransferLists = IDLList<parcelType>();
-        forAll(patchIndexTransferLists, i)
-        {
-            patchIndexTransferLists[i].clear();
-        }
-
-        // The first pass tracks the whole cloud, the later ones only the
-        // parcels just received (Cloud::move loops over the whole cloud
-        // again, where every parcel but those has finished its step)
-        IDLList<parcelType>& tracked =
-            firstPass ? static_cast<IDLList<parcelType>&>(*this) : received;
-
-        for (parcelType& p : tracked)
-        {
-            if (firstPass)
-            {
-                p.stepFraction() = 0;
-                if (pendingU.size())
-                {
-                    p.U() += pendingU[p.cell()];
-                }
-            }
-
-            const bool keepParticle = p.move(cloud, td, trackTime);
-
-            if (keepParticle)
-            {
-                if (!td.switchProcessor)
-                {
-                    if (sumHere)
-                    {
-                        sums_.add(p);
-                    }
-                }
-                else
-                {
-                    const label patchi = p.patch();
-                    const label n = neighbourProcIndices
-                    [
-                        refCast<const processorPolyPatch>
-                        (
-                            pbm[patchi]
-                        ).neighbProcNo()
-                    ];
-
-                    p.prepareForParallelTransfer();
-
-                    particleTransferLists[n].append(tracked.remove(&p));
-                    patchIndexTransferLists[n].append
-                    (
-                        procPatchNeighbours[patchi]
-                    );
-                }
-            }
-            else
-            {
-                delete tracked.remove(&p);
-            }
-        }
-
-        // Tracked parcels received join the cloud at its end, in the order
-        // Cloud::move would have appended them.  Not removeHead(): in
-        // v1912 it leaves first_/last_ on the removed parcel when it was
-        // the only one (the last link points to itself), so the next
-        // exchange would append to that stale link, i.e. splice the new
-        // parcels into the cloud's own list and lose the parcels after it
-        while (received.size())
-        {
-            this->addParticle(received.remove(received.first()));
-        }
-        firstPass = false;
-
-        if (!Pstream::parRun())
-        {
-            break;
-        }
-
-        pBufs.clear();
-
-        forAll(particleTransferLists, i)
-        {
-            if (particleTransferLists[i].size())
-            {
-                UOPstream particleStream(neighbourProcs[i], pBufs);
-
-                particleStream
-                    << patchIndexTransferLists[i]
-                    << particleTransferLists[i];
-            }
-        }
-
-        labelList allNTrans(Pstream::nProcs());
-        pBufs.finishedSends(allNTrans);
-
-        bool transferred = false;
-        for (const label n : allNTrans)
-        {
-            if (n)
-            {
-                transferred = true;
-                break;
-            }
-        }
-        reduce(transferred, orOp<bool>());
-
-        if (!transferred)
-        {
-            break;
-        }
-
-        for (const label neighbProci : neighbourProcs)
-        {
-            const label nRec = allNTrans[neighbProci];
-
-            if (nRec)
-            {
-                UIPstream particleStream(neighbProci, pBufs);
-
-                labelList receivePatchIndex(particleStream);
-
-                IDLList<parcelType> newParticles
-                (
-                    particleStream,
-                    typename parcelType::iNew(this->pMesh())
-                );
-
-                label pI = 0;
-                for (parcelType& newp : newParticles)
-                {
-                    const label patchi = procPatches[receivePatchIndex[pI++]];
-
-                    newp.correctAfterParallelTransfer(patchi, td);
-
-                    received.append(newParticles.remove(&newp));
-                }
-            }
-        }
-    }
-
-    if (sumHere)
-    {
-        checkParcelCount(sums_);
-        sums_.reduce();
-        sumsValid_ = true;
-    }
-}
-
-
-template<class CloudType>
-void Foam::SpinningCloud<CloudType>::writeFields() const
-{
-    CloudType::writeFields();
-    reorderAfterWrite_ = true;
 }
 
 
 template<class CloudType>
 void Foam::SpinningCloud<CloudType>::info()
 {
-    // KinematicCloud::info with its sums over the parcels (and the
-    // rotational energy) taken in the tracking pass or in one pass here
-    const parcelSums& sums = this->sums();
-    const scalar massInSystem = sums.mass;
-    const vector& linearMomentum = sums.momentum;
-    const scalar totalParticlePerParcel = sums.nParticle;
-    const scalar linearKineticEnergy = sums.kineticEnergy;
-    const scalar rotationalKineticEnergy = sums.rotationalEnergy;
-
-    const label nTotParcel = returnReduce(this->size(), sumOp<label>());
-    const scalar particlePerParcel =
-        nTotParcel ? totalParticlePerParcel/nTotParcel : 0;
-
-    Info<< "Cloud: " << this->name() << nl
-        << "    Current number of parcels       = " << nTotParcel << nl
-        << "    Current mass in system          = " << massInSystem << nl
-        << "    Linear momentum                 = " << linearMomentum << nl
-        << "   |Linear momentum|                = " << mag(linearMomentum) << nl
-        << "    Linear kinetic energy           = " << linearKineticEnergy << nl
-        << "    Average particle per parcel     = " << particlePerParcel << nl;
-
-    this->injectors().info(Info);
-    this->surfaceFilm().info(Info);
-    this->patchInteraction().info(Info);
+    CloudType::info();
 
     Info<< "    Rotational kinetic energy       = "
-        << rotationalKineticEnergy << nl;
+        << this->sums().rotationalEnergy << nl;
 }
 
 

@@ -17,10 +17,23 @@ Class
     Foam::SpinningCloud
 
 Description
-    Adds the fluid torque on the spin of SpinningParcels (seed 000, Eq. 8)
-    to a kinematic cloud.  Everything else (forces, the DSMC collision stage
-    as the stochastic collision model, injection, patch interaction) is the
-    kinematic cloud's own run-time selection.
+    The cloud of seed 000: the fluid torque on the spin of SpinningParcels
+    (Eq. 8), the parcels' forces through one list (ParcelForceList), and the
+    parcel-level quantities the coupled solver needs each step, all from
+    the step's one pass of sums of the tracking layer below it
+    (StaticMeshTrackingCloud):
+
+      - returnDragMomentum: Eq. 17's momentum exchange closed to round-off
+        (the drag momentum the gas took implicitly, given to the parcels);
+      - maxCollisionFrequency: the largest hard-sphere collision frequency
+        of a cell, the mean of Eq. 1's P_i per unit time, for the step;
+      - minRelaxationTime: the smallest Stokes relaxation time, for the
+        step;
+      - meanParticleVelocity: the cell mean of the particle velocity.
+
+    Everything else (forces, the DSMC collision stage as the stochastic
+    collision model, injection, patch interaction) is the kinematic cloud's
+    own run-time selection.
 
     subModels
     {
@@ -39,10 +52,7 @@ SourceFiles
 
 #include "volFieldsFwd.H"
 #include "ParticleTorqueModel.H"
-#include "stationaryTetCache.H"
-#include "reorderParcelsByCell.H"
-#include "parcelSums.H"
-#include "SeedForceList.H"
+#include "ParcelForceList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -71,6 +81,10 @@ public:
         //- Convenience typedef for this cloud type
         typedef SpinningCloud<CloudType> spinningCloudType;
 
+        //- The parcels' force list
+        typedef ParcelForceList<typename CloudType::kinematicCloudType>
+            parcelForceListType;
+
 
 private:
 
@@ -82,61 +96,22 @@ private:
         //- Fluid torque model
         autoPtr<ParticleTorqueModel<SpinningCloud<CloudType>>> torqueModel_;
 
-        //- Use the stored tet geometry for tracks inside a tet on static
-        //  meshes (solution dictionary keyword cacheTetGeometry, default
-        //  true; false gives the general particle::trackToFace everywhere)
-        bool cacheTetGeometry_;
-
-        //- Stored tet geometry (built at the first motion on a static mesh)
-        autoPtr<stationaryTetCache> tetCache_;
-
-        //- The particle forces without virtual dispatch, when all are
-        //  seed forces (solution dictionary keyword fastForces, default
-        //  true; false: ParticleForceList always).  See SeedForceList.H.
-        autoPtr<SeedForceList<CloudType>> seedForces_;
-
-        //- Put the parcels in cell order (list and memory) every this many
-        //  time steps (solution dictionary keyword reorderInterval,
-        //  default 100; 0: never), on static meshes.  See
-        //  reorderParcelsByCell.H.
-        label reorderInterval_;
-
-        //- Time index of the last reordering (-1: none yet)
-        label lastReorderIndex_;
-
-        //- The cloud was written since the last reordering
-        mutable bool reorderAfterWrite_;
-
-        //- Sums over the parcels of the step (void fraction, cell mass,
-        //  cloud totals): taken in the tracking pass when no collision
-        //  model changes the parcels after it, else in the pass of info()
-        parcelSums sums_;
-
-        //- Whether sums_ are of the parcels as they are now (reset when
-        //  the parcels move)
-        bool sumsValid_;
-
-        //- Per cell: a velocity change still to be given to the parcels
-        //  of the cell (empty: none); given in the next tracking pass
-        vectorField pendingUCorrection_;
+        //- The particle forces as the parcels call them
+        autoPtr<parcelForceListType> parcelForces_;
 
 
     // Private Member Functions
 
         SpinningCloud(const SpinningCloud&) = delete;
 
-        //- The step's sums over the parcels as they are now, in a pass of
-        //  its own (cloud totals global)
-        void sumParcels(parcelSums& sums) const;
-
-        //- FatalError unless every parcel the cloud counts was summed, i.e.
-        //  is linked in its list (sums of this processor's parcels)
-        void checkParcelCount(const parcelSums& sums) const;
-
         void operator=(const SpinningCloud&) = delete;
 
         //- Set the cloud's own sub-models
         void setModels();
+
+        //- The parcels' force list (solution dictionary keyword fastForces,
+        //  default true: seed forces called directly where all are)
+        void setParcelForces(const bool report);
 
         //- Stop with a clear message on impossible parcel properties
         void checkParcels() const;
@@ -200,39 +175,32 @@ public:
             inline const ParticleTorqueModel<SpinningCloud<CloudType>>&
                 torque() const;
 
-            //- Stored tet geometry for the tracking, nullptr when not used
-            inline const stationaryTetCache* tetCache() const;
+            //- The particle forces as the parcels call them
+            inline const parcelForceListType& parcelForces() const;
 
-            //- The forces without virtual dispatch, nullptr when not used
-            inline const SeedForceList<CloudType>* seedForces() const;
 
-            //- Eq. 16: solid volume fraction per cell, as
-            //  KinematicCloud::theta, from the sums of this step
-            virtual const tmp<volScalarField> theta() const;
+        // What the coupled solver asks of the parcels (from the step's sums)
 
-            //- The sums over the parcels as they are now (cloud totals
-            //  global)
-            const parcelSums& sums();
+            //- Eq. 17: the gas took the implicit part of the drag with its
+            //  new velocity Uc while the parcels moved with the old one;
+            //  give the parcels of each cell the opposite momentum, shared
+            //  by mass, at the next tracking pass (now if the cloud is
+            //  written this step).  Returns the momentum given (global).
+            vector returnDragMomentum(const volVectorField& Uc);
 
+            //- Largest hard-sphere collision frequency of a cell [1/s],
+            //  nu = 4 n d^2 sqrt(pi theta), the parcels' pending velocity
+            //  change included
+            scalar maxCollisionFrequency();
+
+            //- Smallest Stokes relaxation time rho d^2/(18 mu) [s] (global)
+            scalar minRelaxationTime(const scalar mu);
+
+            //- Cell mean of the physical particles' velocity
+            void meanParticleVelocity(volVectorField& Up);
 
 
         // Cloud evolution functions
-
-            //- Give the parcels of each cell the velocity change dUp[cell]
-            //  at the start of the next tracking pass (no pass of its
-            //  own), or now if applyVelocityCorrection() is called first
-            void correctVelocities(const vectorField& dUp);
-
-            //- Give the parcels a pending velocity correction now (before
-            //  they are written or read outside the cloud)
-            void applyVelocityCorrection();
-
-            //- The velocity correction per cell still to be given to the
-            //  parcels (empty: none)
-            const vectorField& pendingVelocityCorrection() const
-            {
-                return pendingUCorrection_;
-            }
 
             void storeState();
 
@@ -249,27 +217,10 @@ public:
                 typename parcelType::trackingData& td
             );
 
-            //- Cloud::move on a static mesh with the same result: the
-            //  step fractions are reset in the tracking pass rather than
-            //  in a pass of their own, and after a processor transfer only
-            //  the parcels received are tracked on, not the whole cloud
-            //  again (each pass over the parcels is a trip through memory)
-            template<class TrackCloudType>
-            void moveParcels
-            (
-                TrackCloudType& cloud,
-                typename parcelType::trackingData& td,
-                const scalar trackTime
-            );
-
 
         // I-O
 
-            //- Write the parcel fields (and reorder at the next motion)
-            virtual void writeFields() const;
-
-            //- Print cloud information; the same pass over the parcels
-            //  sums their volume and mass per cell
+            //- Print cloud information, with the rotational energy
             void info();
 };
 

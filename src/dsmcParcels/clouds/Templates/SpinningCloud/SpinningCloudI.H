@@ -23,18 +23,10 @@ Foam::SpinningCloud<CloudType>::torque() const
 
 
 template<class CloudType>
-inline const Foam::stationaryTetCache*
-Foam::SpinningCloud<CloudType>::tetCache() const
+inline const typename Foam::SpinningCloud<CloudType>::parcelForceListType&
+Foam::SpinningCloud<CloudType>::parcelForces() const
 {
-    return tetCache_.get();
-}
-
-
-template<class CloudType>
-inline const Foam::SeedForceList<CloudType>*
-Foam::SpinningCloud<CloudType>::seedForces() const
-{
-    return seedForces_.get();
+    return *parcelForces_;
 }
 
 

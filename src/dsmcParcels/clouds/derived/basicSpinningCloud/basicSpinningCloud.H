@@ -18,8 +18,9 @@ Typedef
 
 Description
     The kinematic cloud of spinning parcels used by dsmcParcelFoam: a
-    KinematicCloud (as basicKinematicCloud) with the SpinningCloud layer
-    for the fluid torque.
+    KinematicCloud (as basicKinematicCloud), moved and summed by the
+    tracking layer StaticMeshTrackingCloud, with the SpinningCloud layer for
+    the fluid torque and the solver's parcel-level quantities.
 
 \*---------------------------------------------------------------------------*/
 
@@ -28,12 +29,16 @@ Description
 
 #include "Cloud.H"
 #include "KinematicCloud.H"
+#include "StaticMeshTrackingCloud.H"
 #include "SpinningCloud.H"
 #include "basicSpinningParcel.H"
 
 namespace Foam
 {
-    typedef SpinningCloud<KinematicCloud<Cloud<basicSpinningParcel>>>
+    typedef SpinningCloud
+    <
+        StaticMeshTrackingCloud<KinematicCloud<Cloud<basicSpinningParcel>>>
+    >
         basicSpinningCloud;
 }
 

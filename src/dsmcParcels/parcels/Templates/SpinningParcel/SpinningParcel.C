@@ -18,7 +18,7 @@ License
 #include "meshTools.H"
 #include "integrationScheme.H"
 #include "cloudSolution.H"
-#include "stationaryTetCache.H"
+#include "staticMeshTracker.H"
 
 // * * * * * * * * * * * *  Protected Member Functions * * * * * * * * * * * //
 
@@ -41,26 +41,13 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
     typename TrackCloudType::parcelType::trackingData& ttd =
         static_cast<typename TrackCloudType::parcelType::trackingData&>(td);
 
-    const typename TrackCloudType::forceType& forces = cloud.forces();
-
-    // The seed forces called directly when all forces are seed forces, the
-    // same sums to the bit (SeedForceList.H)
-    const auto* seedForces = cloud.seedForces();
+    const auto& forces = cloud.parcelForces();
 
     // Eq. 3-7: the implicit (Sp) parts are the drag, the explicit (Su) parts
     // the pressure gradient, lift and weight
-    const forceSuSp Fcp =
-        seedForces
-      ? seedForces->calcCoupled(p, ttd, dt, mass, Re, mu)
-      : forces.calcCoupled(p, ttd, dt, mass, Re, mu);
-    const forceSuSp Fncp =
-        seedForces
-      ? seedForces->calcNonCoupled(p, ttd, dt, mass, Re, mu)
-      : forces.calcNonCoupled(p, ttd, dt, mass, Re, mu);
-    const scalar massEff =
-        seedForces
-      ? seedForces->massEff(p, ttd, mass)
-      : forces.massEff(p, ttd, mass);
+    const forceSuSp Fcp = forces.calcCoupled(p, ttd, dt, mass, Re, mu);
+    const forceSuSp Fncp = forces.calcNonCoupled(p, ttd, dt, mass, Re, mu);
+    const scalar massEff = forces.massEff(p, ttd, mass);
 
     const vector ancp = Fncp.Su()/massEff;
 
@@ -89,12 +76,7 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
         {
             const scalar ReEnd =
                 this->Re(td.rhoc(), this->U_ + dU, td.Uc(), this->d_, mu);
-            return
-            (
-                seedForces
-              ? seedForces->calcCoupled(p, ttd, dt, mass, ReEnd, mu)
-              : forces.calcCoupled(p, ttd, dt, mass, ReEnd, mu)
-            ).Sp();
+            return forces.calcCoupled(p, ttd, dt, mass, ReEnd, mu).Sp();
         };
 
         scalar a = Sp;
@@ -256,16 +238,15 @@ bool Foam::SpinningParcel<ParcelType>::move
     const polyMesh& mesh = cloud.pMesh();
     const Vector<label>& solutionD = mesh.solutionD();
 
-    // Stored tet geometry (static meshes): the tracks that stay inside
-    // their tet, and the positions, without re-deriving the tet from the
-    // mesh; identical results (stationaryTetCache.H)
-    const stationaryTetCache* tetCache = cloud.tetCache();
+    // Positions and tracks from the cloud's tracking layer (the stored tet
+    // geometry on static meshes; identical results)
+    const staticMeshTracker& tracker = cloud.tracker();
 
     while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
     {
         // The start position (for the cloud functions) and, from it, the
         // deviation from the mesh centre plane: one position evaluation
-        const point start = tetCache ? tetCache->position(p) : p.position();
+        const point start = tracker.position(p);
         const scalar sfrac = p.stepFraction();
 
         // In-plane displacement over the whole step
@@ -273,10 +254,7 @@ bool Foam::SpinningParcel<ParcelType>::move
         meshTools::constrainDirection(mesh, solutionD, s);
 
         const scalar l = cellLengthScale[p.cell()];
-        const vector d =
-            tetCache
-          ? tetCache->deviationFromMeshCentre(start)
-          : p.deviationFromMeshCentre();
+        const vector d = tracker.deviationFromMeshCentre(p, start);
 
         scalar f = 1 - p.stepFraction();
         f = min(f, maxCo);
@@ -284,10 +262,7 @@ bool Foam::SpinningParcel<ParcelType>::move
 
         if (p.active())
         {
-            if (!tetCache || !tetCache->trackToFace(p, f*s - d, f))
-            {
-                p.trackToFace(f*s - d, f);
-            }
+            tracker.trackToFace(p, f*s - d, f);
         }
         else
         {

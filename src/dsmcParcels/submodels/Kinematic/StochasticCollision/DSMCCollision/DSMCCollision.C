@@ -15,7 +15,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "DSMCCollision.H"
-#include "CompactListList.H"
 #include "Pstream.H"
 #include "OSspecific.H"
 
@@ -31,14 +30,13 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
 :
     StochasticCollisionModel<CloudType>(dict, owner, type),
     impulse_(this->coeffDict()),
-    seed_(this->coeffDict().template get<label>("seed")),
     maxSubCycles_
     (
         this->coeffDict().template getOrDefault<label>("maxSubCycles", 100)
     ),
     log_(this->coeffDict().template getOrDefault<bool>("log", true)),
     writeFile_(this->coeffDict().template getOrDefault<bool>("writeFile", true)),
-    rnd_(seed_, Pstream::myProcNo(), 0),
+    streams_(this->coeffDict().template get<label>("seed")),
     filePtr_(nullptr),
     warnedSubCycle_(false),
     spheres_(),
@@ -52,42 +50,7 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
             << ", must be >= 1" << exit(FatalIOError);
     }
 
-    // Continue the random sequences of a previous run if their states were
-    // stored with the cloud at the start time (same seed, same number of
-    // processors).  The cloud's output properties are a global dictionary
-    // (the master's copy is read and broadcast), so the states of all
-    // processors are stored in one list, each processor taking its own.
-    List<string> states;
-    label storedSeed = seed_ - 1;
-    this->getModelProperty("rngStates", states);
-    this->getModelProperty("seed", storedSeed);
-
-    const label timeIndex = owner.db().time().timeIndex();
-
-    if
-    (
-        states.size() == Pstream::nProcs()
-     && storedSeed == seed_
-     && returnReduce(rnd_.setState(states[Pstream::myProcNo()]), andOp<bool>())
-    )
-    {
-        Info<< "    " << this->modelType()
-            << ": continuing the stored random sequence" << endl;
-    }
-    else
-    {
-        // Fresh streams; the time index keeps a start from a later time
-        // without stored states from replaying the sequence of time 0
-        rnd_.reseed(seed_, Pstream::myProcNo(), timeIndex);
-        Info<< "    " << this->modelType() << ": new random sequence, seed "
-            << seed_;
-        if (states.size() && states.size() != Pstream::nProcs())
-        {
-            Info<< " (states stored for " << states.size()
-                << " processors, running on " << Pstream::nProcs() << ')';
-        }
-        Info<< endl;
-    }
+    streams_.restore(*this, owner.db().time().timeIndex());
 
     Info<< "    " << this->modelType() << ": e = " << impulse_.e()
         << ", muF = " << impulse_.muF() << endl;
@@ -102,11 +65,10 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
 :
     StochasticCollisionModel<CloudType>(cm),
     impulse_(cm.impulse_),
-    seed_(cm.seed_),
     maxSubCycles_(cm.maxSubCycles_),
     log_(cm.log_),
     writeFile_(cm.writeFile_),
-    rnd_(cm.rnd_),
+    streams_(cm.streams_),
     filePtr_(nullptr),
     warnedSubCycle_(cm.warnedSubCycle_),
     spheres_(),
@@ -115,6 +77,35 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
 
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::parcelSums& Foam::DSMCCollision<CloudType>::cloudSums()
+{
+    parcelSumsProvider* provider =
+        dynamic_cast<parcelSumsProvider*>(&this->owner());
+
+    if (!provider)
+    {
+        FatalErrorInFunction
+            << this->modelType() << ": cloud " << this->owner().name()
+            << " takes no step sums (parcelSumsProvider); the DSMC models"
+            << " need a cloud with the tracking layer StaticMeshTrackingCloud"
+            << " (basicSpinningCloud)" << exit(FatalError);
+    }
+
+    const parcelSums& sums = provider->sums();
+
+    if (!sums.collisionMoments)
+    {
+        FatalErrorInFunction
+            << this->modelType() << ": the step sums of cloud "
+            << this->owner().name() << " lack the collision moments"
+            << exit(FatalError);
+    }
+
+    return sums;
+}
+
 
 template<class CloudType>
 void Foam::DSMCCollision<CloudType>::snapshot
@@ -181,44 +172,27 @@ void Foam::DSMCCollision<CloudType>::collide
     const fvMesh& mesh = cloud.mesh();
     const scalarField& V = mesh.V();
 
-    // Parcels of each cell (same order as the cloud: deterministic)
-    labelList occupancy(mesh.nCells(), Zero);
-    for (const parcelType& p : cloud)
-    {
-        ++occupancy[p.cell()];
-    }
-
-    CompactListList<parcelType*> pInCell(occupancy);
-
-    occupancy = 0;
-    for (parcelType& p : cloud)
-    {
-        pInCell(p.cell(), occupancy[p.cell()]++) = &p;
-    }
+    // Parcels of each cell: the cloud's occupancy, updated after the motion
+    // (cloud order within a cell: deterministic)
+    const List<DynamicList<parcelType*>>& pInCell = cloud.cellOccupancy();
 
     stepStats stats;
 
-    forAll(occupancy, celli)
+    forAll(pInCell, celli)
     {
-        if (occupancy[celli] >= 2)
+        if (pInCell[celli].size() >= 2)
         {
-            const UList<parcelType*> cellParcels(pInCell[celli]);
-            collideCell(cellParcels, V[celli], dt, stats);
+            collideCell(pInCell[celli], V[celli], dt, stats);
         }
     }
 
     diagnostics(stats, dt);
 
-    // Store the generator state with the cloud's output properties, which
+    // Store the generator states with the cloud's output properties, which
     // KinematicCloud::postEvolve writes at this write time
     if (cloud.db().time().writeTime())
     {
-        List<string> states(Pstream::nProcs());
-        states[Pstream::myProcNo()] = rnd_.state();
-        Pstream::gatherList(states);
-        Pstream::scatterList(states);
-        this->setModelProperty("seed", seed_);
-        this->setModelProperty("rngStates", states);
+        streams_.store(*this);
     }
 }
 
@@ -233,23 +207,15 @@ void Foam::DSMCCollision<CloudType>::diagnostics
     const CloudType& cloud = this->owner();
     const Time& runTime = cloud.db().time();
 
-    // Cloud moments: mass-weighted mean velocity and temperatures, momentum
-    scalar nParcels = cloud.size();
-    scalar M = 0;
-    vector P(Zero);
-    vector S2(Zero);
-    scalar Pscale = 0;
-    scalar Erot = 0;
-
-    for (const parcelType& p : cloud)
-    {
-        const scalar wm = p.nParticle()*p.mass();
-        M += wm;
-        P += wm*p.U();
-        S2 += wm*cmptMultiply(p.U(), p.U());
-        Pscale += wm*mag(p.U());
-        Erot += 0.5*p.nParticle()*p.momentOfInertia()*magSqr(p.omega());
-    }
+    // Cloud moments after the collisions (global): mass-weighted mean
+    // velocity and temperatures, momentum
+    const parcelSums& sums = cloudSums();
+    scalar nParcels = sums.nParcels;
+    const scalar M = sums.mass;
+    const vector& P = sums.momentum;
+    const vector& S2 = sums.massU2;
+    const scalar Pscale = sums.massSpeed;
+    const scalar Erot = sums.rotationalEnergy;
 
     scalar nColl = stats.nColl;
     scalar nEvents = stats.nEvents;
@@ -260,11 +226,6 @@ void Foam::DSMCCollision<CloudType>::diagnostics
     label nOverflow = stats.nOverflow;
 
     reduce(nParcels, sumOp<scalar>());
-    reduce(M, sumOp<scalar>());
-    reduce(P, sumOp<vector>());
-    reduce(S2, sumOp<vector>());
-    reduce(Pscale, sumOp<scalar>());
-    reduce(Erot, sumOp<scalar>());
     reduce(nColl, sumOp<scalar>());
     reduce(nEvents, sumOp<scalar>());
     reduce(maxPi, maxOp<scalar>());

@@ -27,17 +27,16 @@ Description
 
     This class handles what both share:
       - the coefficients e, muF (HardSphereImpulse) and seed;
-      - the random generator (DSMCRandom): one stream per processor derived
-        from (seed, processor number, time index at start); the states of
-        all processors are stored in the cloud's output properties
-        (<time>/uniform/lagrangian/<cloud>/<cloud>OutputProperties, entry
-        collisionModel/<model>/rngStates, one per processor: the dictionary
-        is global, read on the master) at every write time and read back
-        on restart with the same number of processors, so a restart
-        continues the same sequences;
-      - the per-cell parcel lists;
+      - the random streams, one per processor, stored with the cloud at
+        every write time and continued on a restart (DSMCRandomStreams);
+      - the parcels of each cell: the cloud's cell occupancy
+        (KinematicCloud::cellOccupancy, updated after each motion; cloud
+        order within a cell);
       - per-step diagnostics, reduced over processors, in the log and in
-        postProcessing/<cloud>/<model>/<startTime>/collisions.dat.
+        postProcessing/<cloud>/<model>/<startTime>/collisions.dat; the
+        cloud moments in them are the step's sums of the cloud
+        (parcelSumsProvider), taken after the collisions in the pass the
+        cloud makes anyway.
 
     The parcel type must provide omega() and momentOfInertia()
     (SpinningParcel); the models are only instantiated (and so only
@@ -73,7 +72,8 @@ SourceFiles
 
 #include "StochasticCollisionModel.H"
 #include "HardSphereImpulse.H"
-#include "DSMCRandom.H"
+#include "DSMCRandomStreams.H"
+#include "parcelSumsProvider.H"
 #include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -131,9 +131,6 @@ protected:
         //- Impulse of Eq. 9-13
         const HardSphereImpulse impulse_;
 
-        //- Random seed
-        const label seed_;
-
         //- Largest allowed number of collision sub-cycles per step
         const label maxSubCycles_;
 
@@ -143,8 +140,8 @@ protected:
         //- Write postProcessing/.../collisions.dat
         const bool writeFile_;
 
-        //- Random generator, one stream per processor
-        DSMCRandom rnd_;
+        //- Random streams, one per processor
+        DSMCRandomStreams streams_;
 
         //- Diagnostics file (master only)
         autoPtr<OFstream> filePtr_;
@@ -207,6 +204,9 @@ protected:
         //- Reduce, log and write the diagnostics of a step
         void diagnostics(const stepStats& stats, const scalar dt);
 
+        //- The cloud's step sums (FatalError if the cloud takes none)
+        const parcelSums& cloudSums();
+
         //- Events per collision: 1 (only particle i) or 2 (pair)
         virtual scalar eventsPerCollision() const = 0;
 
@@ -239,10 +239,10 @@ public:
             return impulse_;
         }
 
-        //- The random generator
+        //- This processor's random stream
         DSMCRandom& rnd()
         {
-            return rnd_;
+            return streams_.rnd();
         }
 };
 

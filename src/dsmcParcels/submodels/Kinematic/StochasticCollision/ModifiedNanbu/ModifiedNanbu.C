@@ -56,7 +56,7 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
     const label N = parcels.size();
     DynamicList<sphere>& s = this->spheres_;
     const DynamicList<scalar>& w = this->weights_;
-    DSMCRandom& rnd = this->rnd_;
+    DSMCRandom& rnd = this->rnd();
 
     scalar gBound, cMax, sumC, dMax, wMax, wSum;
     this->snapshot(parcels, gBound, cMax, sumC, dMax, wMax, wSum);

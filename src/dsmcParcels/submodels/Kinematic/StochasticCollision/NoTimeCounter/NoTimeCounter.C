@@ -54,7 +54,7 @@ void Foam::NoTimeCounter<CloudType>::collideCell
     using constant::mathematical::pi;
 
     const label N = parcels.size();
-    DSMCRandom& rnd = this->rnd_;
+    DSMCRandom& rnd = this->rnd();
 
     scalar gBound, cMax, sumC, dMax, wMax, wSum;
     this->snapshot(parcels, gBound, cMax, sumC, dMax, wMax, wSum);

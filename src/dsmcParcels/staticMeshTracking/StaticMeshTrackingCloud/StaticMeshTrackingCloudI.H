@@ -14,15 +14,22 @@ License
     License in the LICENSE file.
 \*---------------------------------------------------------------------------*/
 
-// Cell average of the physical particles' velocity, for post-processing
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+inline const Foam::staticMeshTracker&
+Foam::StaticMeshTrackingCloud<CloudType>::tracker() const
 {
-    vectorField nU(mesh.nCells(), Zero);
-    scalarField n(mesh.nCells(), Zero);
-    for (const basicSpinningParcel& parcel : cloud)
-    {
-        nU[parcel.cell()] += parcel.nParticle()*parcel.U();
-        n[parcel.cell()] += parcel.nParticle();
-    }
-    Up.primitiveFieldRef() = nU/max(n, VSMALL);
-    Up.correctBoundaryConditions();
+    return tracker_;
 }
+
+
+template<class CloudType>
+inline const Foam::vectorField&
+Foam::StaticMeshTrackingCloud<CloudType>::pendingVelocityCorrection() const
+{
+    return pendingUCorrection_;
+}
+
+
+// ************************************************************************* //

@@ -18,12 +18,17 @@ Class
 
 Description
     The sums over a cloud's parcels that each time step needs once: per
-    cell the volume and mass of the physical particles (the void fraction,
-    Eq. 16, and the drag-momentum correction), and over the cloud its mass,
-    momentum, kinetic and rotational energies (the cloud's log and the
-    riser statistics).  Taken in whichever pass over the parcels comes last
-    after their state is final for the step, so that no pass is spent on
-    them alone.
+    cell the volume, mass, number and momentum of the physical particles
+    (the void fraction, Eq. 16, the drag-momentum return, the particle
+    velocity field), and over the cloud its mass, momentum, kinetic and
+    rotational energies (the cloud's log and the riser statistics) and the
+    smallest rho d^2 (the relaxation-time bound of the time step).  With a
+    collision model (collisionMoments) also the moments the collision
+    frequency and the collision diagnostics need: per cell the sums of
+    n d^2 and n |U|^2, over the cloud the mass-weighted squared velocity
+    components and speed.  Taken in whichever pass over the parcels comes
+    last after their state is final for the step, so that no pass is spent
+    on them alone.
 
 \*---------------------------------------------------------------------------*/
 
@@ -31,7 +36,7 @@ Description
 #define parcelSums_H
 
 #include "scalarField.H"
-#include "vector.H"
+#include "vectorField.H"
 #include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -51,6 +56,18 @@ public:
         //- Per cell: mass of the physical particles [kg]
         scalarField cellMass;
 
+        //- Per cell: number of physical particles
+        scalarField cellParticles;
+
+        //- Per cell: sum of nParticle U [m/s]
+        vectorField cellParticlesU;
+
+        //- Per cell (collisionMoments): sum of nParticle d^2 [m^2]
+        scalarField cellParticlesD2;
+
+        //- Per cell (collisionMoments): sum of nParticle |U|^2 [m^2/s^2]
+        scalarField cellParticlesU2;
+
         //- Mass of the physical particles [kg]
         scalar mass = 0;
 
@@ -66,6 +83,19 @@ public:
         //- Rotational kinetic energy [J]
         scalar rotationalEnergy = 0;
 
+        //- Smallest rho d^2 of a parcel [kg/m]
+        scalar minRhoD2 = GREAT;
+
+        //- (collisionMoments) Sum of the mass times each squared velocity
+        //  component [kg m^2/s^2]
+        vector massU2 = Zero;
+
+        //- (collisionMoments) Sum of the mass times the speed [kg m/s]
+        scalar massSpeed = 0;
+
+        //- The collision moments are taken
+        bool collisionMoments = false;
+
         //- Parcels summed on this processor (not reduced)
         label nParcels = 0;
 
@@ -75,18 +105,33 @@ public:
 
     // Member Functions
 
-        //- Zero everything for a mesh of nCells cells
-        void reset(const label nCells)
+        //- Zero everything for a mesh of nCells cells, with or without the
+        //  collision moments
+        void reset(const label nCells, const bool withCollisionMoments)
         {
+            collisionMoments = withCollisionMoments;
+            const label nMoments = collisionMoments ? nCells : 0;
+
             cellVolume.setSize(nCells);
             cellMass.setSize(nCells);
+            cellParticles.setSize(nCells);
+            cellParticlesU.setSize(nCells);
+            cellParticlesD2.setSize(nMoments);
+            cellParticlesU2.setSize(nMoments);
             cellVolume = Zero;
             cellMass = Zero;
+            cellParticles = Zero;
+            cellParticlesU = Zero;
+            cellParticlesD2 = Zero;
+            cellParticlesU2 = Zero;
             mass = 0;
             momentum = Zero;
             nParticle = 0;
             kineticEnergy = 0;
             rotationalEnergy = 0;
+            minRhoD2 = GREAT;
+            massU2 = Zero;
+            massSpeed = 0;
             nParcels = 0;
             reduced = false;
         }
@@ -100,15 +145,29 @@ public:
             const scalar m = p.mass();
             const label celli = p.cell();
 
+            const vector& U = p.U();
+
             cellVolume[celli] += np*p.volume();
             cellMass[celli] += np*m;
+            cellParticles[celli] += np;
+            cellParticlesU[celli] += np*U;
 
             mass += np*m;
-            momentum += np*m*p.U();
+            momentum += np*m*U;
             nParticle += np;
-            kineticEnergy += np*0.5*m*(p.U() & p.U());
+            kineticEnergy += np*0.5*m*(U & U);
             rotationalEnergy += 0.5*np*p.momentOfInertia()*magSqr(p.omega());
+            minRhoD2 = min(minRhoD2, p.rho()*sqr(p.d()));
             ++nParcels;
+
+            if (collisionMoments)
+            {
+                const scalar wm = np*m;
+                cellParticlesD2[celli] += np*sqr(p.d());
+                cellParticlesU2[celli] += np*magSqr(U);
+                massU2 += wm*cmptMultiply(U, U);
+                massSpeed += wm*mag(U);
+            }
         }
 
         //- Sum the cloud totals over the processors (the cell sums stay
@@ -122,6 +181,12 @@ public:
                 Foam::reduce(nParticle, sumOp<scalar>());
                 Foam::reduce(kineticEnergy, sumOp<scalar>());
                 Foam::reduce(rotationalEnergy, sumOp<scalar>());
+                Foam::reduce(minRhoD2, minOp<scalar>());
+                if (collisionMoments)
+                {
+                    Foam::reduce(massU2, sumOp<vector>());
+                    Foam::reduce(massSpeed, sumOp<scalar>());
+                }
                 reduced = true;
             }
         }

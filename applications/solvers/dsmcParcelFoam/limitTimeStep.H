@@ -56,7 +56,7 @@ if (adjustTimeStep)
 
     if (cloud.stochasticCollision().active())
     {
-        const scalar nuMax = maxCollisionFrequency(cloud);
+        const scalar nuMax = cloud.maxCollisionFrequency();
         if (nuMax > 0)
         {
             limit("maxCollisionProbability", maxCollisionProbability/nuMax);
@@ -65,12 +65,11 @@ if (adjustTimeStep)
 
     if (maxDeltaTByRelaxationTime > 0)
     {
-        scalar tauMin = GREAT;
-        for (const basicSpinningParcel& parcel : cloud)
-        {
-            tauMin = min(tauMin, parcel.rho()*sqr(parcel.d())/(18*muGas.value()));
-        }
-        limit("maxDeltaTByRelaxationTime", maxDeltaTByRelaxationTime*returnReduce(tauMin, minOp<scalar>()));
+        limit
+        (
+            "maxDeltaTByRelaxationTime",
+            maxDeltaTByRelaxationTime*cloud.minRelaxationTime(muGas.value())
+        );
     }
 
     runTime.setDeltaT(dt);

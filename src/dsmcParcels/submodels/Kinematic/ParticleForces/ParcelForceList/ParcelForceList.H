@@ -14,13 +14,16 @@ License
     License in the LICENSE file.
 -------------------------------------------------------------------------------
 Class
-    Foam::SeedForceList
+    Foam::ParcelForceList
 
 Description
-    The cloud's particle forces evaluated without virtual dispatch, when
-    every force selected in the cloud's particleForces is one of the seed
-    forces of this library (MorsiAlexanderDrag, totalPressureGradient,
-    MagnusLift, SaffmanLift, weight; Eq. 3-7).
+    The cloud's particle forces as the parcels call them: the interface of
+    ParticleForceList (calcCoupled, calcNonCoupled, massEff).  When every
+    force selected in the cloud's particleForces is one of the seed forces
+    of this library (MorsiAlexanderDrag, totalPressureGradient, MagnusLift,
+    SaffmanLift, weight; Eq. 3-7) and direct calls are asked for (the
+    cloud's solution keyword fastForces, default true), they are evaluated
+    without virtual dispatch; otherwise each call is ParticleForceList's.
 
     ParticleForceList::calcCoupled, calcNonCoupled and massEff each loop
     over all forces with a virtual call per force; each call returns its
@@ -37,12 +40,12 @@ Description
     Valid while the list's calcCoupled/calcNonCoupled flags are on, as they
     are for KinematicCloud-derived clouds that do not switch them (MPPIC and
     spray clouds do; the spinning cloud does not).  Any other force in the
-    list: New returns nothing and the cloud uses ParticleForceList.
+    list: the calls are ParticleForceList's.
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef SeedForceList_H
-#define SeedForceList_H
+#ifndef ParcelForceList_H
+#define ParcelForceList_H
 
 #include "ParticleForceList.H"
 #include "MorsiAlexanderDragForce.H"
@@ -58,7 +61,7 @@ namespace Foam
 {
 
 template<class CloudType>
-class SeedForceList
+class ParcelForceList
 {
     // Private types
 
@@ -88,6 +91,12 @@ class SeedForceList
 
     // Private data
 
+        //- The cloud's force list
+        const ParticleForceList<CloudType>& forces_;
+
+        //- The forces are called directly (all are seed forces)
+        bool direct_;
+
         //- The forces with a coupled part, in the list's order
         std::vector<coupledForce> coupled_;
 
@@ -95,54 +104,74 @@ class SeedForceList
         std::vector<const weightType*> nonCoupled_;
 
 
-public:
+    // Private Member Functions
 
-    //- The fast list for forces, or nullptr if a force is not a seed force
-    static SeedForceList* New(const ParticleForceList<CloudType>& forces)
-    {
-        SeedForceList* list = new SeedForceList;
-
-        forAll(forces, i)
+        //- Fill the direct-call lists; false if a force is not a seed force
+        bool setDirect()
         {
-            const ParticleForce<CloudType>& f = forces[i];
+            forAll(forces_, i)
+            {
+                const ParticleForce<CloudType>& f = forces_[i];
 
-            if (isType<dragType>(f))
-            {
-                list->coupled_.push_back({kind::drag, &f});
+                if (isType<dragType>(f))
+                {
+                    coupled_.push_back({kind::drag, &f});
+                }
+                else if (isType<pressureGradientType>(f))
+                {
+                    coupled_.push_back({kind::pressureGradient, &f});
+                }
+                else if (isType<magnusType>(f))
+                {
+                    coupled_.push_back({kind::magnus, &f});
+                }
+                else if (isType<saffmanType>(f))
+                {
+                    coupled_.push_back({kind::saffman, &f});
+                }
+                else if (isType<weightType>(f))
+                {
+                    nonCoupled_.push_back(&static_cast<const weightType&>(f));
+                }
+                else
+                {
+                    coupled_.clear();
+                    nonCoupled_.clear();
+                    return false;
+                }
             }
-            else if (isType<pressureGradientType>(f))
-            {
-                list->coupled_.push_back({kind::pressureGradient, &f});
-            }
-            else if (isType<magnusType>(f))
-            {
-                list->coupled_.push_back({kind::magnus, &f});
-            }
-            else if (isType<saffmanType>(f))
-            {
-                list->coupled_.push_back({kind::saffman, &f});
-            }
-            else if (isType<weightType>(f))
-            {
-                list->nonCoupled_.push_back
-                (
-                    &static_cast<const weightType&>(f)
-                );
-            }
-            else
-            {
-                delete list;
-                return nullptr;
-            }
+            return true;
         }
 
-        return list;
-    }
+
+public:
+
+    // Constructors
+
+        //- The cloud's forces, called directly if asked and all are seed
+        //  forces
+        ParcelForceList
+        (
+            const ParticleForceList<CloudType>& forces,
+            const bool direct
+        )
+        :
+            forces_(forces),
+            direct_(false)
+        {
+            direct_ = direct && setDirect();
+        }
 
 
     // Member Functions
 
-        //- As ParticleForceList::calcCoupled
+        //- The forces are called directly
+        bool direct() const
+        {
+            return direct_;
+        }
+
+        //- ParticleForceList::calcCoupled
         inline forceSuSp calcCoupled
         (
             const parcelType& p,
@@ -153,6 +182,11 @@ public:
             const scalar muc
         ) const
         {
+            if (!direct_)
+            {
+                return forces_.calcCoupled(p, td, dt, mass, Re, muc);
+            }
+
             forceSuSp value(Zero);
 
             for (const coupledForce& cf : coupled_)
@@ -188,7 +222,7 @@ public:
             return value;
         }
 
-        //- As ParticleForceList::calcNonCoupled
+        //- ParticleForceList::calcNonCoupled
         inline forceSuSp calcNonCoupled
         (
             const parcelType& p,
@@ -199,6 +233,11 @@ public:
             const scalar muc
         ) const
         {
+            if (!direct_)
+            {
+                return forces_.calcNonCoupled(p, td, dt, mass, Re, muc);
+            }
+
             forceSuSp value(Zero);
 
             for (const weightType* w : nonCoupled_)
@@ -209,15 +248,15 @@ public:
             return value;
         }
 
-        //- As ParticleForceList::massEff (no seed force adds mass)
+        //- ParticleForceList::massEff (no seed force adds mass)
         inline scalar massEff
         (
-            const parcelType&,
-            const trackingData&,
+            const parcelType& p,
+            const trackingData& td,
             const scalar mass
         ) const
         {
-            return mass;
+            return direct_ ? mass : forces_.massEff(p, td, mass);
         }
 };
 

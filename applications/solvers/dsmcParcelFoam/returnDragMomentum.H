@@ -1,0 +1,29 @@
+/*---------------------------------------------------------------------------*\
+  dsmcParcelFoam: gas-solid flows with particle clusters (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+License
+    Copyright (C) 2026 the dsmcParcelFoam developers.  Built on OpenFOAM
+    (Copyright (C) 2011-2019 OpenFOAM Foundation, 2015-2019 OpenCFD Ltd.);
+    where a file follows OpenFOAM's code, its Description says which.
+
+    This file is part of dsmcParcelFoam.  dsmcParcelFoam is free software:
+    you can redistribute it and/or modify it under the terms of the GNU
+    General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+    It is distributed WITHOUT ANY WARRANTY; see the GNU General Public
+    License in the LICENSE file.
+\*---------------------------------------------------------------------------*/
+
+// Eq. 17 closed to round-off: the cloud gives the parcels the drag
+// momentum the gas took implicitly (SpinningCloud::returnDragMomentum), at
+// its next tracking pass or now when the parcels are written this step.
+// The parcels' mass and momentum after it, for writeRiserStatistics.H: the
+// step's sums plus the momentum given.
+scalar parcelMass = 0;
+vector parcelMomentum(Zero);
+{
+    const parcelSums& sums = cloud.sums();
+    parcelMass = sums.mass;
+    parcelMomentum = sums.momentum;
+}
+parcelMomentum += cloud.returnDragMomentum(Uc);
