@@ -147,6 +147,20 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
         sums_.reset(this->mesh().nCells(), collisionMoments());
     }
 
+    // The cell occupancy (the collision model's parcels per cell) is
+    // filled here, in the order buildCellOccupancy gives (the cloud's list
+    // order: parcels kept in the first pass, then the received ones as
+    // they are appended), instead of in a pass of its own after the motion
+    List<DynamicList<parcelType*>>* occupancy = nullptr;
+    if (collisionMoments())
+    {
+        occupancy = &this->cellOccupancy();
+        for (DynamicList<parcelType*>& cellParcels : *occupancy)
+        {
+            cellParcels.clear();
+        }
+    }
+
     while (true)
     {
         particleTransferLists = IDLList<parcelType>();
@@ -181,6 +195,10 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
                     if (sumHere)
                     {
                         sums_.add(p);
+                    }
+                    if (occupancy)
+                    {
+                        (*occupancy)[p.cell()].append(&p);
                     }
                 }
                 else
@@ -294,6 +312,8 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
         sums_.reduce();
         sumsValid_ = true;
     }
+
+    occupancySize_ = occupancy ? this->size() : -1;
 }
 
 
@@ -304,6 +324,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::cloudReset(StaticMeshTrackingClou
 {
     sumsValid_ = false;
     pendingUCorrection_.clear();
+    occupancySize_ = -1;
     CloudType::cloudReset(c);
 }
 
@@ -329,7 +350,8 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     reorderAfterWrite_(false),
     sums_(),
     sumsValid_(false),
-    pendingUCorrection_()
+    pendingUCorrection_(),
+    occupancySize_(-1)
 {
     readControls();
 }
@@ -350,7 +372,8 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     reorderAfterWrite_(c.reorderAfterWrite_),
     sums_(),
     sumsValid_(false),
-    pendingUCorrection_()
+    pendingUCorrection_(),
+    occupancySize_(-1)
 {}
 
 
@@ -370,7 +393,8 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     reorderAfterWrite_(c.reorderAfterWrite_),
     sums_(),
     sumsValid_(false),
-    pendingUCorrection_()
+    pendingUCorrection_(),
+    occupancySize_(-1)
 {}
 
 
@@ -501,13 +525,43 @@ void Foam::StaticMeshTrackingCloud<CloudType>::motion
         // KinematicCloud::motion with moveParcels for Cloud::move
         td.part() = parcelType::trackingData::tpLinearTrack;
         moveParcels(cloud, td, this->solution().trackTime());
-        this->updateCellOccupancy();
+        if (occupancySize_ < 0)
+        {
+            this->updateCellOccupancy();
+        }
     }
     else
     {
+        occupancySize_ = -1;
         applyVelocityCorrection();
         CloudType::motion(cloud, td);
     }
+}
+
+
+template<class CloudType>
+void Foam::StaticMeshTrackingCloud<CloudType>::preEvolve()
+{
+    // The occupancy the tracking pass filled holds until the next motion
+    // unless parcels were added or removed since: KinematicCloud::preEvolve
+    // (v1912) without its rebuild, a pass over the parcels
+    if (occupancySize_ < 0 || occupancySize_ != this->size())
+    {
+        CloudType::preEvolve();
+        return;
+    }
+
+    const label nGeometricD = this->mesh().nGeometricD();
+
+    Info<< "\nSolving " << nGeometricD << "-D cloud " << this->name() << endl;
+
+    this->dispersion().cacheFields(true);
+    this->forces().cacheFields(true);
+
+    this->pAmbient() = this->constProps().dict().template
+        lookupOrDefault<scalar>("pAmbient", this->pAmbient());
+
+    this->functions().preEvolve();
 }
 
 

@@ -32,6 +32,9 @@ Description
         pass when nothing changes the parcels after it, else in one pass
         when they are first asked for, and serves them to the cloud, the
         solver and the submodels (parcelSumsProvider);
+      - with a stochastic collision model, fills the cell occupancy
+        (KinematicCloud::cellOccupancy, the parcels of each cell) in the
+        tracking pass rather than in passes of its own;
       - holds per-cell velocity changes for the parcels and gives them in
         the next tracking pass rather than in a pass of their own.
 
@@ -111,6 +114,10 @@ private:
         //- Per cell: a velocity change still to be given to the parcels
         //  of the cell (empty: none); given in the next tracking pass
         vectorField pendingUCorrection_;
+
+        //- The number of parcels when the tracking pass last filled the
+        //  cell occupancy (-1: it did not)
+        label occupancySize_;
 
 
     // Private Member Functions
@@ -227,6 +234,10 @@ public:
 
 
         // Cloud evolution functions
+
+            //- KinematicCloud::preEvolve, without rebuilding the cell
+            //  occupancy the tracking pass filled
+            void preEvolve();
 
             //- Give a pending velocity change now if parcels are to be
             //  injected this step: injected parcels must not receive the
