@@ -35,6 +35,7 @@ from dsmcparcel.openfoam import PROJECT_DIR
 from dsmcparcel.riser import PRESETS, RiserParameters
 from dsmcparcel.runs import RUN_RECORD, RunError, RunSpec, execute_run, latest_complete_time, read_record, run_state
 from dsmcparcel.runstats import read_riser_series, read_snapshots
+from dsmcparcel.writes import processor_folders
 from dsmcparcel.sweep import MATRIX_RECORD, SweepError, run_matrix
 
 SNAPSHOT_INTERVAL = 0.005
@@ -460,16 +461,12 @@ def test_decomposed_run_matches_the_serial_run(serial_and_parallel):
     assert snaps[-1].alphap.mean() == pytest.approx(p.solid_fraction, rel=1e-5)
 
 
-def test_decomposed_run_resumes_on_its_ranks_only(serial_and_parallel, tmp_path):
+def test_decomposed_run_resumes_from_the_latest_write_of_every_rank(serial_and_parallel, tmp_path):
     _, reference, spec, _, _, _ = serial_and_parallel
     case = tmp_path / "two"
     start = time.perf_counter()
     partial = execute_run(case, spec, ranks=2, stop_at=0.05)
     assert partial["status"] == "partial"
-    before = files_state(case)
-    with pytest.raises(RunError, match="2 ranks"):
-        execute_run(case, spec, ranks=1)
-    assert files_state(case) == before
     # processor1's latest write cut short: the restart is the latest time complete on every rank
     _truncate(case / "processor1" / "0.05" / "lagrangian" / "cloud" / "d")
     lines: list[str] = []
@@ -482,6 +479,33 @@ def test_decomposed_run_resumes_on_its_ranks_only(serial_and_parallel, tmp_path)
     # same decomposition, no random numbers: the resumed run is the uninterrupted 2-rank run
     worst = assert_same_series(read_riser_series(reference), read_riser_series(case))
     report("2-rank run resumed from a rank's earlier write vs in one go", worst, time.perf_counter() - start)
+
+
+@pytest.mark.parametrize("first, then", [(2, 1), (1, 2)], ids=["2-ranks-then-serial", "serial-then-2-ranks"])
+def test_partial_run_continues_on_other_ranks(serial_and_parallel, tmp_path, first, then):
+    """A campaign can move a run to the cores a later session has: the restart time is
+    reconstructed (or decomposed) and the run goes on from it."""
+    serial_case, _, spec, _, _, _ = serial_and_parallel
+    case = tmp_path / "moved"
+    start = time.perf_counter()
+    assert execute_run(case, spec, ranks=first, stop_at=0.05)["status"] == "partial"
+    lines: list[str] = []
+    resumed = execute_run(case, spec, ranks=then, announce=lines.append)
+    assert resumed["status"] == "finished" and resumed["ranks"] == then
+    assert [s["ranks"] for s in resumed["segments"]] == [first, then]
+    assert resumed["segments"][1]["start_time"] == pytest.approx(0.05)
+    assert any(f"continues from t = 0.05 on {then}" in line for line in lines)
+    assert len(processor_folders(case)) == (then if then > 1 else 0)
+    series = read_riser_series(case)
+    assert np.all(series["parcels"] == spec.params.parcels)
+    # no random numbers after the start: the moved run is the run in one go, to the
+    # serial-vs-2-ranks tolerance of test_decomposed_run_matches_the_serial_run
+    reference = read_riser_series(serial_case)
+    np.testing.assert_allclose(series["time"], reference["time"], rtol=1e-12)
+    relative = np.abs(series["dpdz"] / reference["dpdz"] - 1)
+    report(f"run moved from {first} to {then} rank(s) at t = 0.05 vs serial in one go", float(relative.max()),
+           time.perf_counter() - start)
+    assert relative.max() < 1e-3
 
 
 # ----- run matrices --------------------------------------------------------------------------

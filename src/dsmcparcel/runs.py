@@ -316,13 +316,49 @@ def _write_case(case: Path, spec: RunSpec, ranks: int) -> None:
             }
         }
     if ranks > 1:
-        with FoamFile(tmp / "system" / "decomposeParDict") as decompose:
-            decompose["numberOfSubdomains"] = ranks
-            decompose["coeffs"] = {"n": [1, ranks, 1]}
+        _set_decomposition(tmp, ranks)
     _write_record(tmp, {"spec": spec.fingerprint(), "status": "new", "ranks": ranks, "segments": []})
     if case.exists():
         case.rmdir()  # empty (run_state refuses a folder with files)
     tmp.rename(case)
+
+
+def _set_decomposition(case: Path, ranks: int) -> None:
+    """Split across y into ``ranks`` (the driving gradient is a volume force: any split works)."""
+    with FoamFile(case / "system" / "decomposeParDict") as decompose:
+        decompose["numberOfSubdomains"] = ranks
+        decompose["coeffs"] = {"n": [1, ranks, 1]}
+
+
+def _change_ranks(case: Path, state: RunState, ranks: int, announce: Callable[[str], None]) -> None:
+    """Continue a partial run on another number of ranks from its latest complete write.
+
+    From a decomposed run the restart time is reconstructed into the case
+    (reconstructPar copies processor 0's ``uniform/`` last, so the time is
+    complete only when all of it is there) and the processor folders are
+    removed once the record says the run is serial; to a decomposed run
+    the restart time is decomposed.  The DSMC random streams were stored for
+    the old number of ranks, so the collision model starts new ones (its log
+    says so): the run continues statistically, not to the bit.
+    """
+    if state.restart_time is None:
+        raise RunError(f"{case}: began on {state.ranks} ranks and has no complete write to continue from "
+                       f"on {ranks}; resume it with {state.ranks}")
+    restart = state.restart_time
+    if state.ranks > 1:
+        _check(case, ["reconstructPar", "-time", restart])
+        if latest_complete_time(case, announce) != restart:
+            raise RunError(f"{case}: reconstructPar did not give a complete time {restart}; see {case / 'log.reconstructPar'}")
+    if ranks > 1:
+        _set_decomposition(case, ranks)
+        _check(case, ["decomposePar", "-force", "-time", restart])
+    record = read_record(case) or {}
+    record["ranks"] = ranks
+    _write_record(case, record)
+    if ranks == 1:
+        for folder in processor_folders(case):
+            shutil.rmtree(folder)
+    announce(f"{case.name}: began on {state.ranks} rank(s), continues from t = {restart} on {ranks}")
 
 
 def _check(case: Path, args: list[str]) -> None:
@@ -396,8 +432,9 @@ def execute_run(
     """Bring the run in ``case`` to its end time (or to ``stop_at``, for tests); returns its record.
 
     A new run is written and, on more than one rank, decomposed; a partial
-    one continues from its latest complete write on the ranks it began
-    with; a finished one is returned as it is.
+    one continues from its latest complete write, on other ranks than it
+    began with if asked (``_change_ranks``); a finished one is returned as
+    it is.
     """
     case = Path(case)
     state = run_state(case, spec, announce)
@@ -411,7 +448,7 @@ def execute_run(
         if ranks > 1:
             _check(case, ["decomposePar", "-force"])
     elif state.ranks != ranks:
-        raise RunError(f"{case}: began on {state.ranks} ranks; resume it with {state.ranks}, not {ranks}")
+        _change_ranks(case, state, ranks, announce)
     record = read_record(case) or {}
     record["spec"] = spec.fingerprint()  # an extended run records its new end time
     with FoamFile(case / "system" / "controlDict") as control:
