@@ -35,7 +35,7 @@ from dsmcparcel.openfoam import PROJECT_DIR
 from dsmcparcel.riser import PRESETS, RiserParameters
 from dsmcparcel.runs import RUN_RECORD, RunError, RunSpec, execute_run, latest_complete_time, read_record, run_state
 from dsmcparcel.runstats import read_riser_series, read_snapshots
-from dsmcparcel.writes import processor_folders
+from dsmcparcel.writes import MARKER, processor_folders
 from dsmcparcel.sweep import MATRIX_RECORD, SweepError, run_matrix
 
 SNAPSHOT_INTERVAL = 0.005
@@ -509,6 +509,48 @@ def test_partial_run_continues_on_other_ranks(serial_and_parallel, tmp_path, fir
 
 
 # ----- run matrices --------------------------------------------------------------------------
+
+_MATRIX_RUNNER = """
+import json, sys
+from pathlib import Path
+from dsmcparcel.runs import RunSpec
+from dsmcparcel.sweep import run_matrix
+specs = [RunSpec.from_fingerprint(f) for f in json.loads(sys.argv[2])]
+run_matrix("interrupted", specs, Path(sys.argv[1]) / "results", Path(sys.argv[1]) / "runs", jobs=2,
+           progress_interval=0.5)
+"""
+
+
+def test_interrupted_matrix_of_two_jobs_stops_its_runs_and_resumes(tmp_path):
+    """Ctrl-C reaches only the matrix's main thread: it must stop the solvers of the other
+    threads too (they ran on to their end before) and leave both runs resumable."""
+    specs = [tiny_spec(f"job{i}", end_time=2.0, seed=i + 1) for i in (1, 2)]
+    process = subprocess.Popen([sys.executable, "-c", _MATRIX_RUNNER, str(tmp_path),
+                                json.dumps([s.fingerprint() for s in specs])], env=os.environ.copy())
+    first_writes = [tmp_path / "runs" / s.name / "0.025" / MARKER for s in specs]
+    deadline = time.monotonic() + 120
+    while not all(w.is_file() for w in first_writes):
+        assert process.poll() is None, f"the matrix ended ({process.returncode}) before both runs wrote"
+        assert time.monotonic() < deadline, "no write in time"
+        time.sleep(0.05)
+    start = time.monotonic()
+    process.send_signal(signal.SIGINT)
+    try:
+        code = process.wait(timeout=30)
+    finally:
+        process.kill()
+    stopped_in = time.monotonic() - start
+    assert code != 0
+    solvers = subprocess.run(["pgrep", "-f", f"dsmcParcelFoam -case {tmp_path}"], capture_output=True, text=True)
+    assert solvers.stdout == "", f"solvers left running: {solvers.stdout}"
+    for spec in specs:
+        state = run_state(tmp_path / "runs" / spec.name, spec)
+        assert state.status == "partial" and state.restart_time is not None
+        assert float(state.restart_time) < spec.params.end_time
+    report("interrupted 2-job matrix: solvers stopped", 0.0, stopped_in)
+    assert stopped_in < 10
+
+
 
 
 def test_run_matrix_runs_each_run_once(tmp_path):

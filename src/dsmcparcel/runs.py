@@ -51,6 +51,7 @@ __all__ = [
     "RunError",
     "RunSpec",
     "RunState",
+    "RunStopped",
     "committed_record",
     "committed_result_path",
     "execute_run",
@@ -100,6 +101,10 @@ class RunSpec:
         params = dict(data["params"])
         params["forces"] = tuple(params["forces"])
         return RunSpec(data["name"], RiserParameters(**params), float(data["snapshot_interval"]))
+
+
+class RunStopped(RunError):
+    """A run stopped from outside (its matrix was interrupted); it resumes at the next start."""
 
 
 @dataclass(frozen=True)
@@ -428,13 +433,16 @@ def execute_run(
     progress_interval: float = 30.0,
     announce: Callable[[str], None] = print,
     stop_at: float | None = None,
+    stop: threading.Event | None = None,
 ) -> dict[str, Any]:
     """Bring the run in ``case`` to its end time (or to ``stop_at``, for tests); returns its record.
 
     A new run is written and, on more than one rank, decomposed; a partial
     one continues from its latest complete write, on other ranks than it
     began with if asked (``_change_ranks``); a finished one is returned as
-    it is.
+    it is.  When ``stop`` is set (another thread was
+    interrupted) the solver is terminated as a kill would end it, and
+    RunStopped is raised: the next start resumes the run.
     """
     case = Path(case)
     state = run_state(case, spec, announce)
@@ -471,10 +479,10 @@ def execute_run(
     _write_record(case, record)  # a kill from here on leaves a segment that the next start closes
     started = time.perf_counter()
     process = foam_process(case, ["dsmcParcelFoam"], log, ranks)
-    stop = threading.Event()
+    watching = threading.Event()
 
     def watch() -> None:
-        while not stop.wait(progress_interval):
+        while not watching.wait(progress_interval):
             if on_progress is not None:
                 reached = _last_riser_time(case)
                 on_progress(Progress(spec.name, reached if math.isfinite(reached) else start_time,
@@ -483,13 +491,19 @@ def execute_run(
     watcher = threading.Thread(target=watch, daemon=True)
     watcher.start()
     try:
-        code = process.wait()
+        while True:
+            try:
+                code = process.wait(timeout=1.0)
+                break
+            except subprocess.TimeoutExpired:
+                if stop is not None and stop.is_set():
+                    raise RunStopped(f"{case}: stopped (the segment is closed as killed at the next start)")
     except BaseException:
         process.terminate()
         process.wait()
         raise
     finally:
-        stop.set()
+        watching.set()
         watcher.join()
     reached = _last_riser_time(case)
     segment.update(end_time=reached, wall_time=time.perf_counter() - started, exit_code=code,

@@ -211,9 +211,11 @@ def run_matrix(
                 f"{progress.end_time:g} s ({100 * fraction:.0f}%), {_minutes(progress.wall)} so far, "
                 f"about {_minutes(progress.left)} left; the matrix about {matrix_left()} left")
 
+    stop = threading.Event()
+
     def one(spec: RunSpec) -> None:
         record = execute_run(runs / spec.name, spec, ranks, on_progress=report,
-                             progress_interval=progress_interval, announce=say)
+                             progress_interval=progress_interval, announce=say, stop=stop)
         with lock:
             running.pop(spec.name, None)
             records[spec.name] = record
@@ -227,7 +229,15 @@ def run_matrix(
         for spec in todo:
             one(spec)
     else:
-        with ThreadPoolExecutor(max_workers=jobs) as pool:
+        # An interrupt reaches only this thread: it stops the runs of the
+        # other threads (as a kill would) and starts no more
+        pool = ThreadPoolExecutor(max_workers=jobs)
+        try:
             for future in [pool.submit(one, s) for s in todo]:
                 future.result()
+        except BaseException:
+            stop.set()
+            pool.shutdown(wait=True, cancel_futures=True)
+            raise
+        pool.shutdown()
     return {s.name: records[s.name] for s in specs if s.name in records}
