@@ -55,3 +55,29 @@ def test_periodic_box_passes_checkMesh(tmp_case):
                for iz in range(box.nz) for iy in range(box.ny)]
     cells = box.cell_of([c[1] for c in centres], [c[2] for c in centres])
     assert list(cells) == list(range(box.n_cells))
+
+
+def test_allwmake_rebuilds_a_target_whose_dependencies_name_a_removed_header():
+    """After a header is renamed or removed, the dependency files of the targets that used it
+    still name it and make stops ('No rule to make target'); Allwmake cleans such a target
+    and builds it again instead of stopping (it did stop when the tracking layer moved headers)."""
+    import os
+    import subprocess
+    import time
+
+    target = PROJECT_DIR / "applications" / "test" / "hardSphereImpulse"
+    (dep,) = (target / "Make" / PLATFORM.name).glob("*.C.dep")
+    text = dep.read_text()
+    first, rest = text.split("\n", 1)
+    dep.write_text(first + "\n" + str(PROJECT_DIR / "src" / "noLongerThere.H") + " \\\n" + rest)
+    binary = PLATFORM / "bin" / "Test-hardSphereImpulse"
+    start = time.perf_counter()
+    result = subprocess.run([str(PROJECT_DIR / "Allwmake"), "-j", "1"], capture_output=True, text=True,
+                            env=os.environ.copy(), timeout=900)
+    wall = time.perf_counter() - start
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "stale dependencies in applications/test/hardSphereImpulse" in result.stdout
+    assert "noLongerThere.H" not in dep.read_text()
+    assert binary.is_file() and binary.stat().st_mtime > time.time() - wall - 1
+    from conftest import report
+    report("Allwmake after a removed header", 0.0, wall)
