@@ -135,7 +135,7 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
     // (analytical: (1 - exp(-dt/tau))/(1/tau)).  OpenFOAM's dt*Sp is its
     // limit for dt << tau; in stiff steps it grows as dt/tau without bound,
     // and the drag-momentum correction of the parcels (dUp = UCoeff/m dUc,
-    // conserveDragMomentum.H) then carried them dt/tau times past the gas
+    // SpinningCloud::returnDragMomentum) then carried them dt/tau times past the gas
     // change and back: dp/dz flipped sign from step to step for 1 um
     // particles at mass loading 15 (issue 16).  Sp*dtEff is at most massEff.
     Spu = Sp*cloud.UIntegrator().dtEff(dt, Sp/massEff);
