@@ -30,6 +30,7 @@ Description
 
 #include "fvMesh.H"
 #include "interpolation.H"
+#include "interpolationCell.H"
 #include "GeometricField.H"
 
 namespace Foam
@@ -52,6 +53,11 @@ class cachedGasField
     //- Interpolation of the field while cached
     autoPtr<interpolation<Type>> interpPtr_;
 
+    //- The field's cell values while cached, when the interpolation is
+    //  interpolationCell (which returns them): read directly, without its
+    //  virtual call
+    const Field<Type>* cellValues_;
+
 
 public:
 
@@ -60,7 +66,8 @@ public:
         name_(name),
         scheme_(scheme),
         owner_(false),
-        interpPtr_(nullptr)
+        interpPtr_(nullptr),
+        cellValues_(nullptr)
     {}
 
     cachedGasField(const cachedGasField& f)
@@ -68,7 +75,8 @@ public:
         name_(f.name_),
         scheme_(f.scheme_),
         owner_(false),
-        interpPtr_(nullptr)
+        interpPtr_(nullptr),
+        cellValues_(nullptr)
     {}
 
     //- Register the field (computing it with make() unless another holder
@@ -83,14 +91,12 @@ public:
             owner_ = true;
         }
 
-        interpPtr_.reset
-        (
-            interpolation<Type>::New
-            (
-                scheme_,
-                mesh.lookupObject<fieldType>(name_)
-            ).ptr()
-        );
+        const fieldType& field = mesh.lookupObject<fieldType>(name_);
+        interpPtr_.reset(interpolation<Type>::New(scheme_, field).ptr());
+        cellValues_ =
+            isA<interpolationCell<Type>>(*interpPtr_)
+          ? &field.primitiveField()
+          : nullptr;
     }
 
     //- Drop the interpolation; check the field out if this holder made it
@@ -109,6 +115,17 @@ public:
     const interpolation<Type>& interp() const
     {
         return *interpPtr_;
+    }
+
+    //- The field at a particle (valid between acquire and release): the
+    //  interpolation's value, the cell value read directly for "cell"
+    template<class ParticleType>
+    inline Type at(const ParticleType& p) const
+    {
+        return
+            cellValues_
+          ? (*cellValues_)[p.cell()]
+          : interpPtr_->interpolate(p.coordinates(), p.currentTetIndices());
     }
 };
 

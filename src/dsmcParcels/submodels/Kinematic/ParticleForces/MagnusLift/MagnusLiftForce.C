@@ -83,7 +83,7 @@ Foam::forceSuSp Foam::MagnusLiftForce<CloudType>::calcCoupled
     // Eq. 5
     const vector omegaR =
         p.omega()
-      - 0.5*curlUc_.interp().interpolate(p.coordinates(), p.currentTetIndices());
+      - 0.5*curlUc_.at(p);
     const scalar magOmegaR = mag(omegaR);
 
     const vector uR = td.Uc() - p.U();

@@ -108,7 +108,7 @@ Foam::forceSuSp Foam::SaffmanLiftForce<CloudType>::calcCoupled
     // du_Rz/dy: horizontal derivative of the vertical gas velocity
     // (grad(U)_ij = d u_j/d x_i)
     const tensor gradU =
-        gradUc_.interp().interpolate(p.coordinates(), p.currentTetIndices());
+        gradUc_.at(p);
     const scalar G = horizontal_ & gradU & vertical_;
 
     if (mag(G) < VSMALL)

@@ -15,6 +15,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "TotalPressureGradientForce.H"
+#include "interpolationCell.H"
 #include "mathematicalConstants.H"
 #include "particleForceCoeffs.H"
 
@@ -33,7 +34,8 @@ Foam::TotalPressureGradientForce<CloudType>::TotalPressureGradientForce
     ParticleForce<CloudType>(owner, mesh, dict, typeName, false),
     coeffsDict_(particleForceCoeffs(dict, typeName, {"gradp"})),
     gradpName_(coeffsDict_.template getOrDefault<word>("gradp", "gradp")),
-    gradpInterpPtr_(nullptr)
+    gradpInterpPtr_(nullptr),
+    gradpCellValues_(nullptr)
 {}
 
 
@@ -46,7 +48,8 @@ Foam::TotalPressureGradientForce<CloudType>::TotalPressureGradientForce
     ParticleForce<CloudType>(pf),
     coeffsDict_(pf.coeffsDict_),
     gradpName_(pf.gradpName_),
-    gradpInterpPtr_(nullptr)
+    gradpInterpPtr_(nullptr),
+    gradpCellValues_(nullptr)
 {}
 
 
@@ -76,10 +79,15 @@ void Foam::TotalPressureGradientForce<CloudType>::cacheFields(const bool store)
                 *gradpPtr
             ).ptr()
         );
+        gradpCellValues_ =
+            isA<interpolationCell<vector>>(*gradpInterpPtr_)
+          ? &gradpPtr->primitiveField()
+          : nullptr;
     }
     else
     {
         gradpInterpPtr_.clear();
+        gradpCellValues_ = nullptr;
     }
 }
 
@@ -97,7 +105,9 @@ Foam::forceSuSp Foam::TotalPressureGradientForce<CloudType>::calcCoupled
 {
     // Eq. 3, first term
     const vector gradp =
-        gradpInterpPtr_->interpolate(p.coordinates(), p.currentTetIndices());
+        gradpCellValues_
+      ? (*gradpCellValues_)[p.cell()]
+      : gradpInterpPtr_->interpolate(p.coordinates(), p.currentTetIndices());
 
     return forceSuSp(-(pi/6)*pow3(p.d())*gradp, 0);
 }

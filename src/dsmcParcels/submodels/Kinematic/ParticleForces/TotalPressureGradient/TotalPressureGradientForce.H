@@ -63,6 +63,10 @@ class TotalPressureGradientForce
         //- Its interpolation while cached
         autoPtr<interpolation<vector>> gradpInterpPtr_;
 
+        //- Its cell values while cached, when the interpolation is
+        //  interpolationCell (read directly, without its virtual call)
+        const vectorField* gradpCellValues_;
+
 public:
 
     //- Runtime type information

@@ -101,7 +101,7 @@ Foam::vector Foam::ViscousTorque<CloudType>::omegaNew
 {
     // Eq. 5: spin relative to the fluid rotation
     const vector omegaFluid =
-        0.5*curlUc_.interp().interpolate(p.coordinates(), p.currentTetIndices());
+        0.5*curlUc_.at(p);
     const vector omegaR = omega0 - omegaFluid;
 
     const scalar d = p.d();
