@@ -40,7 +40,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::readControls()
 
 
 template<class CloudType>
-bool Foam::StaticMeshTrackingCloud<CloudType>::collisionMoments() const
+bool Foam::StaticMeshTrackingCloud<CloudType>::collisionModelActive() const
 {
     return this->stochasticCollision().active();
 }
@@ -67,7 +67,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::checkParcelCount
 template<class CloudType>
 void Foam::StaticMeshTrackingCloud<CloudType>::sumParcels(parcelSums& sums) const
 {
-    sums.reset(this->mesh().nCells(), collisionMoments());
+    sums.reset(this->mesh().nCells(), collisionModelActive());
     for (const parcelType& p : *this)
     {
         sums.add(p);
@@ -140,11 +140,13 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
     pendingUCorrection_.clear();
 
     // Nothing changes the parcels after the tracking but a collision
-    // model: without one, the step's sums are taken here
-    const bool sumHere = !this->stochasticCollision().active();
+    // model: without one, the step's sums (no collision moments) are taken
+    // here; with one, the cell occupancy it reads is filled here
+    const bool collides = collisionModelActive();
+    const bool sumHere = !collides;
     if (sumHere)
     {
-        sums_.reset(this->mesh().nCells(), collisionMoments());
+        sums_.reset(this->mesh().nCells(), false);
     }
 
     // The cell occupancy (the collision model's parcels per cell) is
@@ -152,7 +154,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
     // order: parcels kept in the first pass, then the received ones as
     // they are appended), instead of in a pass of its own after the motion
     List<DynamicList<parcelType*>>* occupancy = nullptr;
-    if (collisionMoments())
+    if (collides)
     {
         occupancy = &this->cellOccupancy();
         for (DynamicList<parcelType*>& cellParcels : *occupancy)

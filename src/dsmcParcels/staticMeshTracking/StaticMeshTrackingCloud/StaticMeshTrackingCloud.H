@@ -129,9 +129,9 @@ private:
         //- Read and check the solution dictionary's keywords
         void readControls();
 
-        //- The collision moments are needed in the sums (a stochastic
-        //  collision model is active)
-        bool collisionMoments() const;
+        //- A stochastic collision model changes the parcels after the
+        //  tracking (the sums then carry its moments and are taken after it)
+        bool collisionModelActive() const;
 
         //- The step's sums over the parcels as they are now, in a pass of
         //  its own (cloud totals global)
