@@ -249,8 +249,10 @@ def test_runs_shorter_than_the_restart_interval(tmp_path):
         (["--relaxation-times", "0"], ["0"]),
         (["--np", "0"], ["ranks"]),
         (["--cells", "0"], ["cells"]),
+        (["--box-variants", "d100um"], ["d100um", "--box-variants"]),
     ],
-    ids=["unknown-size", "fraction-0.7", "fraction-0", "ppc-below-one", "no-time", "zero-ranks", "zero-cells"],
+    ids=["unknown-size", "fraction-0.7", "fraction-0", "ppc-below-one", "no-time", "zero-ranks", "zero-cells",
+         "unknown-box-variant"],
 )
 def test_bad_input_exits_2_with_one_line_before_any_run(tmp_path, argv, names):
     base = ["--sizes", "d61um", "--fractions", "0.004", "--no-grid-variants", "--cells", "8",
@@ -263,6 +265,24 @@ def test_bad_input_exits_2_with_one_line_before_any_run(tmp_path, argv, names):
     for name in names:
         assert name in lines[0]
     assert not runs.exists() and not results.exists()
+
+
+def test_box_variants_run_by_default_and_on_request():
+    """The default matrix runs the 61.3 um box variant only; --box-variants adds the 200 um one
+    (same cells' size, box twice as wide and high) and 'none' leaves both out."""
+    from dsmcparcel.campaign_study import _box_variants, parser
+
+    def box_runs(*argv: str) -> list[str]:
+        args = parser().parse_args(list(argv))
+        sizes = args.sizes.split(",")
+        specs, what = campaign_specs(sizes, None, None, _box_variants(args, sizes))
+        return sorted(s.name for s in specs if what[s.name].is_box_variant)
+
+    assert box_runs() == ["d61um-alpha0.004-cells80-box2"]
+    assert box_runs("--box-variants", "d61um,d200um") == ["d200um-alpha0.004-cells80-box2",
+                                                          "d61um-alpha0.004-cells80-box2"]
+    assert box_runs("--box-variants", "none") == box_runs("--no-box-variants") == []
+    assert box_runs("--sizes", "d200um") == []
 
 
 def test_results_folder_of_another_matrix_is_refused(tiny_campaign, tmp_path):

@@ -14,8 +14,9 @@ The grid variants break the coupling between the cell size and sqrt(l_R)
 that the scaled boxes impose: for two sizes the same box at half and at
 twice the cells (20 x 20 and 80 x 80), at the same parcels per cell.  The
 box variants ask whether the answer follows the box (the resolution study
-found Fig. 2's box clusters more than its half): for the same two sizes a
-box twice as wide and high at the same cell size and parcels per cell.
+found Fig. 2's box clusters more than its half): a box twice as wide and
+high at the same cell size and parcels per cell, by default for 61.3 um
+only (DEFAULT_BOX_VARIANTS; the 200 um one is offered, not run by default).
 """
 
 from __future__ import annotations
@@ -46,8 +47,13 @@ EXTRA_FRACTIONS: dict[str, tuple[float, ...]] = {"d61um": (0.02,)}
 #: Sizes and the fraction at which the grid variants run, and their cells
 GRID_VARIANTS: dict[str, tuple[float, tuple[int, ...]]] = {"d61um": (0.004, (20, 80)), "d200um": (0.004, (20, 80))}
 
-#: Sizes and the fraction at which the box variants run, and the box's factor (each way)
+#: Sizes and the fraction at which a box variant can run, and the box's factor (each way)
 BOX_VARIANTS: dict[str, tuple[float, int]] = {"d61um": (0.004, 2), "d200um": (0.004, 2)}
+
+#: The box variants run by default: the 200 um one (80 x 80 cells, 76,800
+#: parcels for 22 s) costs about 4.8 h of one core, more than the rest of
+#: the campaign's 200 um runs together; ``--box-variants d61um,d200um`` adds it
+DEFAULT_BOX_VARIANTS: tuple[str, ...] = ("d61um",)
 
 REFERENCE_BOX = (0.1, 0.125)  # m, 61.3 um: half of Fig. 2's box each way
 REFERENCE_CELLS = 40
@@ -137,7 +143,7 @@ def campaign_specs(
     if grid_variants is None:
         grid_variants = {s: v for s, v in GRID_VARIANTS.items() if s in sizes}
     if box_variants is None:
-        box_variants = {s: v for s, v in BOX_VARIANTS.items() if s in sizes}
+        box_variants = {s: BOX_VARIANTS[s] for s in DEFAULT_BOX_VARIANTS if s in sizes}
     runs: dict[str, CampaignRun] = {}
     for size in sizes:
         for alpha in fractions.get(size, ()):

@@ -5,7 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .campaign import DEFAULT_FRACTIONS, MAX_COLLISION_PROBABILITY, PARCELS_PER_CELL, SIZES, STUDY, campaign_specs
+from .campaign import (BOX_VARIANTS, DEFAULT_BOX_VARIANTS, DEFAULT_FRACTIONS, MAX_COLLISION_PROBABILITY,
+                       PARCELS_PER_CELL, SIZES, STUDY, campaign_specs)
 from .campaign_results import write_results
 from .openfoam import PROJECT_DIR
 from .sweep import SweepError, add_matrix_arguments, run_matrix
@@ -21,6 +22,18 @@ def _numbers(text: str) -> list[float]:
         raise argparse.ArgumentTypeError(f"{text!r}: {error}") from error
 
 
+def _box_variants(args: argparse.Namespace, sizes: list[str]) -> dict[str, tuple[float, int]]:
+    """The box variants asked for, of the sizes that run."""
+    if args.no_box_variants or args.box_variants.strip() == "none":
+        return {}
+    asked = [s.strip() for s in args.box_variants.split(",") if s.strip()]
+    unknown = [s for s in asked if s not in BOX_VARIANTS]
+    if unknown:
+        raise SweepError(f"{STUDY}: no box variant for particle size {unknown[0]!r} "
+                         f"(--box-variants takes {', '.join(BOX_VARIANTS)} or none)")
+    return {s: BOX_VARIANTS[s] for s in asked if s in sizes}
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="studies/cluster_campaign.py", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -29,7 +42,11 @@ def parser() -> argparse.ArgumentParser:
                    help="mean solid fractions for every size (default "
                         f"{','.join(f'{a:g}' for a in DEFAULT_FRACTIONS)}, and 0.02 for d61um)")
     p.add_argument("--no-grid-variants", action="store_true", help="leave out the 20x20 and 80x80 variants")
-    p.add_argument("--no-box-variants", action="store_true", help="leave out the boxes twice as wide and high")
+    p.add_argument("--box-variants", default=",".join(DEFAULT_BOX_VARIANTS),
+                   help="sizes that also run in a box twice as wide and high at the same cells' size "
+                        f"(default {','.join(DEFAULT_BOX_VARIANTS)}; offered: {','.join(BOX_VARIANTS)}; "
+                        "'none' for none)")
+    p.add_argument("--no-box-variants", action="store_true", help="the same as --box-variants none")
     p.add_argument("--relaxation-times", type=float, default=200.0, help="run length in tau_R (default 200)")
     p.add_argument("--parcels-per-cell", type=float, default=PARCELS_PER_CELL,
                    help=f"parcels per cell (default {PARCELS_PER_CELL})")
@@ -46,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
         sizes = [s.strip() for s in args.sizes.split(",") if s.strip()]
         fractions = {s: args.fractions for s in sizes} if args.fractions is not None else None
         specs, runs = campaign_specs(
-            sizes, fractions, {} if args.no_grid_variants else None, {} if args.no_box_variants else None,
+            sizes, fractions, {} if args.no_grid_variants else None, _box_variants(args, sizes),
             relaxation_times=args.relaxation_times, parcels_per_cell=args.parcels_per_cell,
             max_collision_probability=args.max_collision_probability, cells=args.cells)
         if not args.analyse:
