@@ -103,8 +103,11 @@ class stationaryTetCache
         //- Per cell: every tet has a positive, normal determinant
         std::vector<bool> regularCell_;
 
-        //- Reduced-dimension mesh (deviation from the mesh centre applies)
-        bool reducedD_;
+        //- The empty directions (geometricD -1) and the mesh centre in
+        //  them, as meshTools::constrainToMeshCentre takes them
+        direction nEmpty_;
+        direction emptyCmpt_[3];
+        vector centre_;
 
 
     // Private Member Functions
@@ -144,8 +147,19 @@ public:
         mesh_(mesh),
         faces_(mesh.nFaces()),
         tets_(),
-        reducedD_(cmptMin(mesh.geometricD()) == -1)
+        nEmpty_(0),
+        centre_(Zero)
     {
+        for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+        {
+            if (mesh.geometricD()[cmpt] == -1)
+            {
+                emptyCmpt_[nEmpty_++] = cmpt;
+                centre_[cmpt] =
+                    0.5*(mesh.bounds().min()[cmpt] + mesh.bounds().max()[cmpt]);
+            }
+        }
+
         const faceList& faces = mesh.faces();
         const labelList& own = mesh.faceOwner();
         const labelList& nei = mesh.faceNeighbour();
@@ -252,15 +266,17 @@ public:
 
         //- As particle::deviationFromMeshCentre() on a static mesh, for a
         //  particle at pos = position(p)
+        //  (pos - constrainToMeshCentre(pos): zero but in the empty
+        //  directions; inline, the same to the last bit)
         vector deviationFromMeshCentre(const vector& pos) const
         {
-            if (reducedD_)
+            vector d(Zero);
+            for (direction i = 0; i < nEmpty_; ++i)
             {
-                vector posC = pos;
-                meshTools::constrainToMeshCentre(mesh_, posC);
-                return pos - posC;
+                const direction cmpt = emptyCmpt_[i];
+                d[cmpt] = pos[cmpt] - centre_[cmpt];
             }
-            return Zero;
+            return d;
         }
 
         //- particle::trackToFace(displacement, fraction) on a static mesh

@@ -142,8 +142,7 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
 
     // The gas has no out-of-plane motion: only the in-plane reaction is
     // given to it.  The parcel keeps all three components (Sec. 2.1.1).
-    const polyMesh& mesh = cloud.pMesh();
-    meshTools::constrainDirection(mesh, mesh.solutionD(), dUTrans);
+    constrainToSolved(cloud.pMesh().solutionD(), dUTrans);
 
     return this->U_ + deltaU;
 }
@@ -251,14 +250,24 @@ bool Foam::SpinningParcel<ParcelType>::move
 
         // In-plane displacement over the whole step
         vector s = trackTime*this->U_;
-        meshTools::constrainDirection(mesh, solutionD, s);
+        constrainToSolved(solutionD, s);
 
         const scalar l = cellLengthScale[p.cell()];
         const vector d = tracker.deviationFromMeshCentre(p, start);
 
         scalar f = 1 - p.stepFraction();
         f = min(f, maxCo);
-        f = min(f, maxCo*l/max(SMALL*l, mag(s)));
+
+        // The Courant limit f = min(f, maxCo*l/|s|), evaluated only where
+        // it can bind: where (maxCo*l)^2 exceeds (f|s|)^2 by more than
+        // round-off, maxCo*l/|s| > f and f stays, to the last bit.  Most
+        // parcels move a small part of their cell a step; this saves them
+        // the square root and the division.
+        const scalar maxStep = maxCo*l;
+        if (sqr(maxStep) < (1 + 1e-10)*sqr(f)*magSqr(s))
+        {
+            f = min(f, maxStep/max(SMALL*l, mag(s)));
+        }
 
         if (p.active())
         {

@@ -81,6 +81,14 @@ protected:
 
     // Protected Member Functions
 
+        //- As meshTools::constrainDirection(mesh, dirs, d), inline: zero
+        //  the components of the directions that are not solved (-1)
+        static inline void constrainToSolved
+        (
+            const Vector<label>& dirs,
+            vector& d
+        );
+
         //- Velocity after the fluid forces of one step (Eq. 3-7), with the
         //  out-of-plane component kept; the momentum given to the gas is
         //  constrained to the flow plane

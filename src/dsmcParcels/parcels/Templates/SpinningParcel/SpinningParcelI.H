@@ -44,6 +44,25 @@ inline Foam::SpinningParcel<ParcelType>::SpinningParcel
 {}
 
 
+// * * * * * * * * * * * * *  Protected Member Functions * * * * * * * * * * * //
+
+template<class ParcelType>
+inline void Foam::SpinningParcel<ParcelType>::constrainToSolved
+(
+    const Vector<label>& dirs,
+    vector& d
+)
+{
+    for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+    {
+        if (dirs[cmpt] == -1)
+        {
+            d[cmpt] = 0.0;
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class ParcelType>
