@@ -173,6 +173,45 @@ def test_partial_run_is_completed_without_rerunning_the_finished_one(sweep, tmp_
            float(np.max(np.abs(b["dpdz"] / a["dpdz"] - 1))), time.perf_counter() - start)
 
 
+def test_default_study_sweeps_again_in_fig2_box():
+    """The statistics follow the box, so the parcels-per-cell and cells axes are swept again in
+    Fig. 2's box (0.2 x 0.25 m, same cell size): around the box axis's own Fig. 2 box run, each
+    run there with Fig. 2's cells and four times the reference box's parcels at the same setting."""
+    specs, along = study_specs()
+    by_name = {s.name: s.params for s in specs}
+    fig2_reference = along["box"][-1]
+    assert set(along) >= {"parcels_per_cell@box2", "cells@box2"}
+    for sweep in ("parcels_per_cell@box2", "cells@box2"):
+        assert fig2_reference in along[sweep]
+        for name in along[sweep]:
+            params = by_name[name]
+            assert (params.width, params.height) == pytest.approx((0.2, 0.25))
+    assert len(along["parcels_per_cell@box2"]) >= 4
+    half = by_name[along["parcels_per_cell"][0]]   # 6 parcels per cell, half box
+    fig2 = by_name[along["parcels_per_cell@box2"][0]]
+    assert fig2.parcels == 4 * half.parcels and (fig2.ny, fig2.nz) == (2 * half.ny, 2 * half.nz)
+    # an explicit --axis sweeps only what it names
+    assert not any("@" in sweep for sweep in study_specs({"seed": [1, 2]})[1])
+
+
+def test_errors_of_a_fig2_box_sweep_against_its_own_finest_run():
+    """axis_errors on planted statistics: a sweep named <axis>@box2 is ordered and judged by its
+    axis (more parcels per cell is finer) and kept apart from the half box's sweep of that axis."""
+    from dsmcparcel.resolution_results import axis_errors
+
+    names = {"parcels_per_cell": ["a6", "a25"], "parcels_per_cell@box2": ["b25", "b6"]}
+    values = {"a6": 6, "a25": 25, "b6": 6, "b25": 25}
+    planted = {"a6": 1.0, "a25": 2.0, "b6": 3.0, "b25": 4.0}
+    per_run = {n: {"statistics": {stat: {"value": planted[n], "ci95": 0.01} for stat in STATISTICS}}
+               for n in values}
+    axis_values = {n: {"parcels_per_cell": v} for n, v in values.items()}
+    errors = axis_errors(names, per_run, axis_values)
+    half, fig2 = errors["parcels_per_cell"]["slip_velocity"], errors["parcels_per_cell@box2"]["slip_velocity"]
+    assert half["converged"] == 2.0 and fig2["converged"] == 4.0
+    assert [r["run"] for r in fig2["runs"]] == ["b6", "b25"]
+    assert fig2["runs"][0]["error"] == pytest.approx(0.25)
+
+
 @pytest.mark.parametrize(
     ("argv", "names"),
     [
@@ -185,9 +224,12 @@ def test_partial_run_is_completed_without_rerunning_the_finished_one(sweep, tmp_
         (["--axis", "seed=1", "--snapshot-interval", "0"], ["snapshot_interval"]),
         (["--axis", "seed=1", "--end-time", "0.3", "--write-interval", "1"], ["write_interval"]),
         (["--axis", "seed=1", "--np", "0"], ["ranks"]),
+        (["--axis", "seed=1", "--fig2-box-axis", "box=1,2"], ["box", "Fig. 2"]),
+        (["--axis", "seed=1", "--fig2-box-axis", "cells=1"], ["cells", "1"]),
     ],
     ids=["unknown-axis", "empty-list", "ppc-below-one", "fractional-cells", "probability-0", "negative-end-time",
-         "zero-snapshot-interval", "write-after-end", "zero-ranks"],
+         "zero-snapshot-interval", "write-after-end", "zero-ranks", "box-around-fig2-box",
+         "fig2-box-one-cell"],
 )
 def test_bad_input_exits_2_with_one_line_before_any_run(tmp_path, argv, names):
     runs, results = tmp_path / "runs", tmp_path / "results"

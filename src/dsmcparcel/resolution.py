@@ -9,6 +9,14 @@ seed 1.  The ``box`` axis doubles the box (Fig. 2's own, 80 x 80 cells) at
 the same cells and parcels per cell, to show whether the half box changes
 the statistics.  A run is named for its setting, so the reference is one
 run shared by every axis.
+
+The statistics do depend on the box (the box axis: Fig. 2's box clusters
+more than its half), so the parcels-per-cell and cells axes are swept a
+second time around Fig. 2's box itself (``FIG2_BOX``: 80 x 80 cells at the
+reference's cell size, the box axis's run as its reference), as far as
+runs of about an hour on 2 cores reach (50 parcels per cell, 320,000
+parcels; 400 there would be 2.6 million).  These axes are named
+``<axis>@box2``.
 """
 
 from __future__ import annotations
@@ -21,7 +29,7 @@ from .riser import PRESETS, RiserParameters
 from .runs import RunSpec
 from .sweep import SweepError, estimated_cost
 
-__all__ = ["AXES", "DEFAULT_VALUES", "Setting", "study_specs"]
+__all__ = ["AXES", "DEFAULT_VALUES", "FIG2_BOX_VALUES", "Setting", "base_axis", "study_specs"]
 
 STUDY = "riser_resolution"
 
@@ -43,6 +51,14 @@ DEFAULT_VALUES: dict[str, tuple[float, ...]] = {
     "max_collision_probability": (0.1, 0.2, 0.4, 0.8),
     "seed": (1, 2, 3, 4),
     "box": (1, 2),
+}
+
+#: The second reference, Fig. 2's box (twice the reference each way), and the values
+#: of the axes swept around it
+FIG2_BOX = 2
+FIG2_BOX_VALUES: dict[str, tuple[float, ...]] = {
+    "parcels_per_cell": (6, 12, 25, 50),
+    "cells": (20, 40),
 }
 
 #: Reference box (half of Fig. 2's each way) and its cells
@@ -103,6 +119,11 @@ def _check_values(axis: str, values: Sequence[float]) -> None:
             raise SweepError(f"{STUDY}: axis {axis} value {v:g} is not {what}")
 
 
+def base_axis(name: str) -> str:
+    """The axis of a sweep's name: ``cells`` of ``cells@box2``."""
+    return name.partition("@")[0]
+
+
 def study_specs(
     axes: dict[str, Sequence[float]] | None = None,
     *,
@@ -110,21 +131,34 @@ def study_specs(
     write_interval: float = 0.25,
     snapshot_interval: float = 0.01,
     reference: Setting = Setting(),
+    fig2_box_axes: dict[str, Sequence[float]] | None = None,
 ) -> tuple[list[RunSpec], dict[str, list[str]]]:
-    """The runs (cheapest first) and, per axis, the run names along it in axis order."""
+    """The runs (cheapest first) and, per sweep, the run names along it in axis order.
+
+    ``axes`` are swept around ``reference``, ``fig2_box_axes`` (default
+    FIG2_BOX_VALUES when ``axes`` is the default too, else none) around the
+    same setting in Fig. 2's box, as sweeps named ``<axis>@box2``."""
+    if fig2_box_axes is None:
+        fig2_box_axes = FIG2_BOX_VALUES if axes is None else {}
     axes = dict(DEFAULT_VALUES if axes is None else axes)
-    for axis, values in axes.items():
+    sweeps: list[tuple[str, str, Sequence[float], Setting]] = [(a, a, v, reference) for a, v in axes.items()]
+    fig2 = dataclasses.replace(reference, box=FIG2_BOX)
+    for axis, values in fig2_box_axes.items():
+        if axis == "box":
+            raise SweepError(f"{STUDY}: the box axis cannot be swept around Fig. 2's box")
+        sweeps.append((f"{axis}@box{FIG2_BOX}", axis, values, fig2))
+    for _, axis, values, _ in sweeps:
         _check_values(axis, values)
     settings: dict[str, Setting] = {}
     along: dict[str, list[str]] = {}
-    for axis, values in axes.items():
+    for sweep, axis, values, around in sweeps:
         names = []
         for v in sorted(values):
-            kind = type(getattr(reference, axis))
-            setting = dataclasses.replace(reference, **{axis: kind(v)})
+            kind = type(getattr(around, axis))
+            setting = dataclasses.replace(around, **{axis: kind(v)})
             settings[setting.name] = setting
             names.append(setting.name)
-        along[axis] = names
+        along[sweep] = names
     try:
         specs = [RunSpec(name, s.params(end_time, write_interval), snapshot_interval) for name, s in settings.items()]
     except ValueError as error:

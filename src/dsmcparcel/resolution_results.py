@@ -26,6 +26,7 @@ import numpy as np
 from .figures import _figure, _save
 from .runs import RunSpec
 from .report import json_safe
+from .resolution import FIG2_BOX, Setting, base_axis
 from .runstats import StatisticsError, analyse_finished_run
 
 __all__ = ["STATISTICS", "axis_errors", "cheapest_within", "write_results"]
@@ -83,7 +84,8 @@ def richardson(values: Sequence[float], cis: Sequence[float], ratios: Sequence[f
 
 def axis_errors(along: dict[str, list[str]], per_run: dict[str, dict[str, Any]],
                 axis_values: dict[str, dict[str, float]]) -> dict[str, Any]:
-    """For each axis and statistic: the converged value and every run's error against it."""
+    """For each sweep (an axis, or ``<axis>@box2`` around Fig. 2's box) and statistic: the
+    converged value and every run's error against it."""
     out: dict[str, Any] = {}
     for axis, names in along.items():
         names = [n for n in names if n in per_run]
@@ -99,8 +101,10 @@ def axis_errors(along: dict[str, list[str]], per_run: dict[str, dict[str, Any]],
                                    "relative_sd": sd / abs(mean) if mean else math.nan,
                                    "mean_ci95_of_one_run": float(np.nanmean(cis)) if np.isfinite(cis).any() else math.nan}
             continue
+        axis_name = axis
+        axis = base_axis(axis_name)
         ordered = sorted(names, key=lambda n: FINER[axis](axis_values[n][axis]))
-        out[axis] = {}
+        out[axis_name] = {}
         if not ordered:
             continue
         for stat in STATISTICS:
@@ -124,7 +128,7 @@ def axis_errors(along: dict[str, list[str]], per_run: dict[str, dict[str, Any]],
                     "error": abs(diff) / scale, "statistical_part": stat_part / scale,
                     "discretisation_part": abs(diff) / scale if abs(diff) > stat_part else None,
                 })
-            out[axis][stat] = {"converged": converged, "source": source, "order": order,
+            out[axis_name][stat] = {"converged": converged, "source": source, "order": order,
                                "finest_relative_ci95": finest_ci / abs(finest_value) if finest_value else math.nan,
                                "runs": rows}
     return out
@@ -220,8 +224,6 @@ def _plot(stat: str, errors: dict[str, Any], wall: dict[str, float], path: Path)
 def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: Path, results: Path,
                   say: Callable[[str], None] = print) -> dict[str, Any]:
     """Analyse the finished runs and write record.json, README.md and the plots into ``results``."""
-    from .resolution import Setting
-
     per_run: dict[str, dict[str, Any]] = {}
     for spec in specs:
         try:
@@ -248,6 +250,7 @@ def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: P
     document = {
         "study": "riser_resolution",
         "reference": Setting().name,
+        "fig2_box_reference": Setting(box=FIG2_BOX).name,
         "runs_finished": sorted(per_run),
         "runs_missing": [s.name for s in specs if s.name not in per_run],
         "axes": along,
@@ -288,7 +291,10 @@ def _markdown(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]], erro
                      f"{'yes' if st['slip_velocity']['steady'] else 'no'} | " + " | ".join(cells)
                      + f" | {r['wall_time']:.0f} | {_fmt(r['parcel_steps_per_second'], '.3g')} |")
     lines += ["", "Values are batch means over the steady window (10 batches) with their 95 % intervals.", "",
-              "## Errors per axis", ""]
+              "## Errors per axis", "",
+              f"Each axis is swept around the reference {Setting().name} (half of Fig. 2's box each way); "
+              f"an axis named `<axis>@box{FIG2_BOX}` is swept again around {Setting(box=FIG2_BOX).name}, "
+              "Fig. 2's own box at the same cell size.", ""]
     for axis, by_stat in errors.items():
         if axis == "seed":
             lines += ["### seed (run-to-run spread)", "", "| statistic | mean | sd | sd / mean | mean 95 % interval of one run |",

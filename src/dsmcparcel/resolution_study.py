@@ -6,7 +6,7 @@ import argparse
 import sys
 
 from .openfoam import PROJECT_DIR
-from .resolution import AXES, DEFAULT_VALUES, STUDY, study_specs
+from .resolution import AXES, DEFAULT_VALUES, FIG2_BOX_VALUES, STUDY, study_specs
 from .resolution_results import write_results
 from .sweep import SweepError, add_matrix_arguments, run_matrix
 
@@ -30,6 +30,10 @@ def parser() -> argparse.ArgumentParser:
     defaults = "; ".join(f"{a}=" + ",".join(f"{v:g}" for v in vs) for a, vs in DEFAULT_VALUES.items())
     p.add_argument("--axis", type=_axis, action="append", default=None,
                    help=f"AXIS=v1,v2,...: sweep only these axes, with these values (default: {defaults})")
+    fig2 = "; ".join(f"{a}=" + ",".join(f"{v:g}" for v in vs) for a, vs in FIG2_BOX_VALUES.items())
+    p.add_argument("--fig2-box-axis", type=_axis, action="append", default=None,
+                   help="AXIS=v1,v2,...: sweep these axes again around the reference in Fig. 2's box "
+                        f"(default, when no --axis is given: {fig2})")
     p.add_argument("--end-time", type=float, default=4.0, help="simulated time of every run [s] (default 4, about 210 tau_R)")
     p.add_argument("--write-interval", type=float, default=0.25, help="restart writes [s] (default 0.25)")
     p.add_argument("--snapshot-interval", type=float, default=0.01,
@@ -42,8 +46,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         axes = dict(args.axis) if args.axis else None
+        fig2_box_axes = dict(args.fig2_box_axis) if args.fig2_box_axis else None
         specs, along = study_specs(axes, end_time=args.end_time, write_interval=args.write_interval,
-                                   snapshot_interval=args.snapshot_interval)
+                                   snapshot_interval=args.snapshot_interval, fig2_box_axes=fig2_box_axes)
         if not args.analyse:
             run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
                        cheapest_first=args.cheapest_first, only=args.only,
