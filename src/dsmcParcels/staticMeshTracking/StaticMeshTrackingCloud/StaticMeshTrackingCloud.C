@@ -415,6 +415,24 @@ const Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::sums()
 
 
 template<class CloudType>
+Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::beginSums()
+{
+    sums_.reset(this->mesh().nCells(), collisionModelActive());
+    sumsValid_ = false;
+    return sums_;
+}
+
+
+template<class CloudType>
+void Foam::StaticMeshTrackingCloud<CloudType>::endSums()
+{
+    checkParcelCount(sums_);
+    sums_.reduce();
+    sumsValid_ = true;
+}
+
+
+template<class CloudType>
 const Foam::tmp<Foam::volScalarField>
 Foam::StaticMeshTrackingCloud<CloudType>::theta() const
 {

@@ -29,9 +29,11 @@ Description
         (reorderParcelsByCell; keyword reorderInterval, default 100 time
         steps, 0: never);
       - takes the step's sums over the parcels (parcelSums) in the tracking
-        pass when nothing changes the parcels after it, else in one pass
-        when they are first asked for, and serves them to the cloud, the
-        solver and the submodels (parcelSumsProvider);
+        pass when nothing changes the parcels after it, else in the
+        collision model's pass over the cells (beginSums/endSums) or, when
+        none takes them, in one pass when they are first asked for, and
+        serves them to the cloud, the solver and the submodels
+        (parcelSumsProvider);
       - with a stochastic collision model, fills the cell occupancy
         (KinematicCloud::cellOccupancy, the parcels of each cell) in the
         tracking pass rather than in passes of its own;
@@ -211,6 +213,12 @@ public:
             //- The sums over the parcels as they are now (cloud totals
             //  global)
             virtual const parcelSums& sums();
+
+            //- The sums zeroed, for a pass that adds every parcel once
+            virtual parcelSums& beginSums();
+
+            //- The end of that pass (checked, reduced, valid)
+            virtual void endSums();
 
             //- Eq. 16: solid volume fraction per cell, as
             //  KinematicCloud::theta, from the sums of this step

@@ -49,6 +49,17 @@ public:
 
         //- The sums over the parcels as they are now (cloud totals global)
         virtual const parcelSums& sums() = 0;
+
+        //- For a submodel whose pass over every parcel is the step's last
+        //  change to them (the collision model): the sums, zeroed, to add
+        //  each parcel to once in that pass, so that none is spent on the
+        //  sums alone ...
+        virtual parcelSums& beginSums() = 0;
+
+        //- ... and the end of that pass: every parcel is checked to be
+        //  added, the totals are made global and the sums serve until the
+        //  parcels next move
+        virtual void endSums() = 0;
 };
 
 

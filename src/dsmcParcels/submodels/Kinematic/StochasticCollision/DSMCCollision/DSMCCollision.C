@@ -79,7 +79,7 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
 template<class CloudType>
-const Foam::parcelSums& Foam::DSMCCollision<CloudType>::cloudSums()
+Foam::parcelSumsProvider& Foam::DSMCCollision<CloudType>::sumsProvider()
 {
     parcelSumsProvider* provider =
         dynamic_cast<parcelSumsProvider*>(&this->owner());
@@ -93,7 +93,14 @@ const Foam::parcelSums& Foam::DSMCCollision<CloudType>::cloudSums()
             << " (basicSpinningCloud)" << exit(FatalError);
     }
 
-    const parcelSums& sums = provider->sums();
+    return *provider;
+}
+
+
+template<class CloudType>
+const Foam::parcelSums& Foam::DSMCCollision<CloudType>::cloudSums()
+{
+    const parcelSums& sums = sumsProvider().sums();
 
     if (!sums.collisionMoments)
     {
@@ -178,13 +185,30 @@ void Foam::DSMCCollision<CloudType>::collide
 
     stepStats stats;
 
+    // The collisions are the step's last change to the parcels: the step's
+    // sums are taken here, cell by cell while its parcels are in cache,
+    // instead of in a pass of their own after this one.  The cell sums are
+    // those of the cloud's list order (the occupancy keeps it within a
+    // cell); the cloud totals are summed in cell order (round-off).
+    parcelSumsProvider& provider = sumsProvider();
+    parcelSums& sums = provider.beginSums();
+
     forAll(pInCell, celli)
     {
-        if (pInCell[celli].size() >= 2)
+        const DynamicList<parcelType*>& cellParcels = pInCell[celli];
+
+        if (cellParcels.size() >= 2)
         {
-            collideCell(pInCell[celli], V[celli], dt, stats);
+            collideCell(cellParcels, V[celli], dt, stats);
+        }
+
+        for (const parcelType* p : cellParcels)
+        {
+            sums.add(*p);
         }
     }
+
+    provider.endSums();
 
     diagnostics(stats, dt);
 

@@ -204,7 +204,11 @@ protected:
         //- Reduce, log and write the diagnostics of a step
         void diagnostics(const stepStats& stats, const scalar dt);
 
-        //- The cloud's step sums (FatalError if the cloud takes none)
+        //- The cloud as the provider of the step's sums (FatalError if the
+        //  cloud takes none)
+        parcelSumsProvider& sumsProvider();
+
+        //- The cloud's step sums, with the collision moments
         const parcelSums& cloudSums();
 
         //- Events per collision: 1 (only particle i) or 2 (pair)
