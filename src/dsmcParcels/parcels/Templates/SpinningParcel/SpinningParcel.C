@@ -51,11 +51,18 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
 
     const vector ancp = Fncp.Su()/massEff;
 
-    // Velocity change over dt with the implicit (drag) coefficient Sp
+    // Velocity change over dt with the implicit (drag) coefficient Sp, as
+    // integrationScheme::delta, keeping its effective time step dtEff of
+    // the last Sp for the gas's coefficient below (one exp, not two)
+    scalar dtEffSp = dt;
     auto velocityChange = [&](const scalar Sp) -> vector
     {
         const vector acp = (Sp*td.Uc() + Fcp.Su())/massEff;
-        return cloud.UIntegrator().delta(this->U_, dt, acp + ancp, Sp/massEff);
+        dtEffSp = cloud.UIntegrator().dtEff(dt, Sp/massEff);
+        return integrationScheme::explicitDelta
+        (
+            this->U_, dtEffSp, acp + ancp, Sp/massEff
+        );
     };
 
     // With the analytical scheme the step is exact for frozen coefficients
@@ -138,7 +145,9 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
     // SpinningCloud::returnDragMomentum) then carried them dt/tau times past the gas
     // change and back: dp/dz flipped sign from step to step for 1 um
     // particles at mass loading 15 (issue 16).  Sp*dtEff is at most massEff.
-    Spu = Sp*cloud.UIntegrator().dtEff(dt, Sp/massEff);
+    // (dtEffSp: of the last velocityChange, which every path above calls
+    // with the final Sp)
+    Spu = Sp*dtEffSp;
 
     // The gas has no out-of-plane motion: only the in-plane reaction is
     // given to it.  The parcel keeps all three components (Sec. 2.1.1).
