@@ -395,6 +395,27 @@ def test_rerun_shift_is_measured_against_the_combined_intervals():
         assert r["shift_over_independent_ci95"] == pytest.approx(0.5 / 0.25)  # hypot(0.15, 0.2) = 0.25
 
 
+def test_runs_clipped_at_alphac_min_are_left_out_of_the_fits_of_valid_runs():
+    """_reference_fits on planted results: d_cl = 0.1 l_R^0.5 at alpha 0.01 for 61.3 and 200 um and
+    a 500 um run far off the line that was clipped at alphacMin: the per-fraction fit and the fit
+    over every valid run leave it out and find 0.5; the fit over every run keeps it."""
+    from dsmcparcel.campaign import CampaignRun
+
+    runs = {f"{size}-alpha0.01-cells40": CampaignRun(size, 0.01) for size in SIZES}
+
+    def analysis(size: str, clipped: int) -> dict:
+        d_cl = 0.1 * relaxation_distance_of(size) ** 0.5 * (3.0 if clipped else 1.0)
+        return {"clipped_steps": clipped, "statistics": {"log_d_cl": {"value": math.log(d_cl), "ci95": 0.05}}}
+
+    per_run = {n: analysis(r.size, 379 if r.size == "d500um" else 0) for n, r in runs.items()}
+    fits = campaign_results._reference_fits(runs, per_run)
+    for key in ("reference grid, alpha 0.01", "reference grid, every valid run"):
+        assert fits[key]["points"] == 2
+        assert fits[key]["exponent"] == pytest.approx(0.5, rel=1e-6)
+    assert fits["reference grid, every run"]["points"] == 3
+    assert fits["reference grid, every run"]["exponent"] > 0.6
+
+
 def test_grid_dependence_tells_a_width_that_follows_the_cells_from_one_that_does_not():
     """_grid_dependence on planted results: one size on 20, 40 and 80 cells of one box whose d_cl
     as found is 5 cells at every grid (p = 1) and, on the common analysis grid, 25 mm at every

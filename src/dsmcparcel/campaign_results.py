@@ -244,6 +244,32 @@ def _slip(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> 
     return _save(figure, path, 100)
 
 
+def _points(names: Sequence[str], source: dict[str, Any],
+            runs: dict[str, CampaignRun]) -> list[tuple[float, float, float]]:
+    """(l_R, d_cl, sigma of ln d_cl) of the named runs that ``source`` has."""
+    out = []
+    for n in names:
+        if n in source:
+            d, s = _point(source[n])
+            out.append((relaxation_distance_of(runs[n].size), d, s))
+    return out
+
+
+def _reference_fits(runs: dict[str, CampaignRun], per_run: dict[str, Any]) -> dict[str, Any]:
+    """The power laws on the reference grid in each size's own box: over every valid run (no cell
+    clipped at alphacMin), over every run, and over the valid runs of each mean solid fraction."""
+    reference = [n for n in per_run if not runs[n].is_variant and not runs[n].is_box_variant]
+    valid = [n for n in reference if _valid(per_run[n])]
+    fits: dict[str, Any] = {
+        "reference grid, every valid run": power_law_of(_points(valid, per_run, runs)),
+        "reference grid, every run": power_law_of(_points(reference, per_run, runs)),
+    }
+    for alpha in sorted({runs[n].solid_fraction for n in reference}):
+        fits[f"reference grid, alpha {alpha:g}"] = power_law_of(
+            _points([n for n in valid if runs[n].solid_fraction == alpha], per_run, runs))
+    return fits
+
+
 def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_dir: Path, results: Path,
                   say: Callable[[str], None] = print) -> dict[str, Any]:
     """Analyse the finished runs and write record.json, README.md and the figures into ``results``."""
@@ -251,25 +277,11 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
     results.mkdir(parents=True, exist_ok=True)
 
     def points(names: Sequence[str], source: dict[str, Any]) -> list[tuple[float, float, float]]:
-        out = []
-        for n in names:
-            if n in source:
-                d, s = _point(source[n])
-                out.append((relaxation_distance_of(runs[n].size), d, s))
-        return out
+        return _points(names, source, runs)
 
-    reference = [n for n in per_run if not runs[n].is_variant and not runs[n].is_box_variant]
     in_own_box = {n: r for n, r in per_run.items() if not runs[n].is_box_variant}
     main_cells = next(iter(runs.values())).reference if runs else REFERENCE_CELLS
-    valid_reference = [n for n in reference if _valid(per_run[n])]
-    fits: dict[str, Any] = {
-        "reference grid, every valid run": power_law_of(points(valid_reference, per_run)),
-        "reference grid, every run": power_law_of(points(reference, per_run)),
-    }
-    by_fraction = sorted({runs[n].solid_fraction for n in reference})
-    for alpha in by_fraction:
-        fits[f"reference grid, alpha {alpha:g}"] = power_law_of(
-            points([n for n in reference if runs[n].solid_fraction == alpha], per_run))
+    fits: dict[str, Any] = _reference_fits(runs, per_run)
     variant_cells = sorted({runs[n].cells for n in in_own_box if runs[n].is_variant})
     variant_sizes = sorted({runs[n].size for n in in_own_box if runs[n].is_variant})
     for cells in [main_cells, *variant_cells]:
@@ -392,6 +404,8 @@ def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: d
         lines.append(f"| {label} | {fit['points']} | {fit['exponent']:.3f} | {fit['exponent_ci95_low']:.3f} to "
                      f"{fit['exponent_ci95_high']:.3f} | {'yes' if fit['seed_exponent_inside_ci95'] else 'no'} | "
                      f"{_fmt(fit['reduced_chi2'])} |")
+    lines += ["", "The fits at one solid fraction (alpha ...) take its valid runs only, as the fit over every "
+              "valid run does: a run with a cell clipped at alphacMin in its window is outside the model.", ""]
     if boxes:
         lines += ["", "## Box variants: the same cells per metre in a box twice as wide and high", "",
                   "| run | beside | " + " | ".join(BOX_STATISTICS) + " |", "|---|---|" + "---|" * len(BOX_STATISTICS)]
