@@ -267,6 +267,42 @@ def test_bad_input_exits_2_with_one_line_before_any_run(tmp_path, argv, names):
     assert not runs.exists() and not results.exists()
 
 
+def test_ctrl_c_stops_the_campaign_with_one_line_and_resumes(tmp_path):
+    """SIGINT to studies/cluster_campaign.py while its two runs go: exit code 130, one line on
+    stderr that says how to resume, no traceback, no solver left; the same command then
+    finishes both runs."""
+    import os
+    import signal
+    import sys
+
+    runs, results = tmp_path / "runs", tmp_path / "results"
+    command = [sys.executable, str(PROJECT_DIR / "studies" / "cluster_campaign.py"), *TINY, "--jobs", "2",
+               "--runs", str(runs), "--results", str(results)]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                               env=os.environ.copy())
+    deadline = time.monotonic() + 120
+    while not (runs.is_dir() and len(list(runs.glob("*/log.dsmcParcelFoam.0"))) == 2
+               and all("Time = " in p.read_text() for p in runs.glob("*/log.dsmcParcelFoam.0"))):
+        assert process.poll() is None, f"the campaign ended ({process.returncode}) before its runs went"
+        assert time.monotonic() < deadline, "the runs did not start in time"
+        time.sleep(0.05)
+    process.send_signal(signal.SIGINT)
+    try:
+        _, err = process.communicate(timeout=60)
+    finally:
+        process.kill()
+    assert process.returncode == 130, err
+    assert "Traceback" not in err
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1 and "interrupted" in lines[0] and "resumes" in lines[0], err
+    solvers = subprocess.run(["pgrep", "-f", f"dsmcParcelFoam -case {runs}"], capture_output=True, text=True)
+    assert solvers.stdout == ""
+    code, _, err = call([*TINY, "--runs", str(runs), "--results", str(results)])
+    assert code == 0, err
+    document = json.loads((results / "record.json").read_text())
+    assert len(document["runs_finished"]) == 2 and document["runs_missing"] == []
+
+
 def test_box_variants_run_by_default_and_on_request():
     """The default matrix runs the 61.3 um box variant only; --box-variants adds the 200 um one
     (same cells' size, box twice as wide and high) and 'none' leaves both out."""

@@ -9,7 +9,7 @@ from .campaign import (BOX_VARIANTS, DEFAULT_BOX_VARIANTS, DEFAULT_FRACTIONS, MA
                        PARCELS_PER_CELL, SIZES, STUDY, campaign_specs)
 from .campaign_results import write_results
 from .openfoam import PROJECT_DIR
-from .sweep import SweepError, add_matrix_arguments, run_matrix
+from .sweep import SweepError, add_matrix_arguments, interrupted, run_matrix
 
 RUNS = PROJECT_DIR / "run" / STUDY
 RESULTS = PROJECT_DIR / "studies" / "results" / STUDY
@@ -70,6 +70,8 @@ def main(argv: list[str] | None = None) -> int:
             run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
                        cheapest_first=args.cheapest_first, only=args.only,
                        progress_interval=args.progress_interval, say=lambda line: print(line, flush=True))
+    except KeyboardInterrupt:
+        return interrupted(STUDY)
     except SweepError as error:
         print(error, file=sys.stderr)
         return 2

@@ -44,7 +44,7 @@ from .report import json_safe
 from .riser import PRESETS, RiserParameters
 from .runs import RunSpec, committed_result_path
 from .runstats import StatisticsError, analyse_finished_run
-from .sweep import SweepError, add_matrix_arguments, run_matrix
+from .sweep import SweepError, add_matrix_arguments, interrupted, run_matrix
 
 __all__ = ["STUDY", "dimension_specs", "main", "write_results"]
 
@@ -229,6 +229,8 @@ def main(argv: list[str] | None = None) -> int:
             run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
                        cheapest_first=args.cheapest_first, only=args.only,
                        progress_interval=args.progress_interval, say=say)
+    except KeyboardInterrupt:
+        return interrupted(STUDY)
     except (SweepError, ValueError) as error:
         print(error, file=sys.stderr)
         return 2

@@ -8,7 +8,7 @@ import sys
 from .openfoam import PROJECT_DIR
 from .resolution import AXES, DEFAULT_VALUES, FIG2_BOX_VALUES, STUDY, study_specs
 from .resolution_results import write_results
-from .sweep import SweepError, add_matrix_arguments, run_matrix
+from .sweep import SweepError, add_matrix_arguments, interrupted, run_matrix
 
 RUNS = PROJECT_DIR / "run" / STUDY
 RESULTS = PROJECT_DIR / "studies" / "results" / STUDY
@@ -54,6 +54,8 @@ def main(argv: list[str] | None = None) -> int:
                        cheapest_first=args.cheapest_first, only=args.only,
                        progress_interval=args.progress_interval,
                        say=lambda line: print(line, flush=True))
+    except KeyboardInterrupt:
+        return interrupted(STUDY)
     except SweepError as error:
         print(error, file=sys.stderr)
         return 2

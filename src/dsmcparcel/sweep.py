@@ -17,6 +17,7 @@ import argparse
 import json
 import math
 import statistics
+import sys
 import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
@@ -34,6 +35,14 @@ MATRIX_RECORD = "matrix.json"
 
 class SweepError(Exception):
     """A matrix that cannot be run as asked; the message is one line that says why."""
+
+
+def interrupted(study: str) -> int:
+    """What a study's command says and returns on Ctrl-C (after run_matrix stopped its solvers):
+    one line, no traceback, the shell's code for SIGINT."""
+    print(f"{study}: interrupted; every unfinished run keeps its latest complete write, "
+          "and the same command resumes from there", file=sys.stderr, flush=True)
+    return 130
 
 
 def add_matrix_arguments(parser: argparse.ArgumentParser, runs: Path, results: Path) -> None:
