@@ -452,6 +452,29 @@ def test_runs_clipped_at_alphac_min_are_left_out_of_the_fits_of_valid_runs():
     assert fits["reference grid, every run"]["exponent"] > 0.6
 
 
+def test_v_minus_inverse_v_is_pooled_with_inverse_variance_weights():
+    """v_minus_inverse_v on planted results: V 0.1 m/s slower than inverse V (+-0.05 each) in one
+    run and 0.3 slower (+-0.25 each) in another; the pooled difference is the inverse-variance
+    weighted mean, its interval 1.96/sqrt(sum of weights), and only the first run is beyond its
+    interval."""
+    from dsmcparcel.campaign import CampaignRun, terminal_velocity_of
+
+    runs = {"a": CampaignRun("d61um", 0.004), "b": CampaignRun("d200um", 0.004)}
+
+    def analysis(v: float, inv: float, ci: float) -> dict:
+        return {"statistics": {"velocity_V_relative": {"value": v, "ci95": ci},
+                               "velocity_inverse_V_relative": {"value": inv, "ci95": ci}}}
+
+    per_run = {"a": analysis(0.0, 0.1, 0.05), "b": analysis(-0.1, 0.2, 0.25)}
+    out = campaign_results.v_minus_inverse_v(runs, per_run)
+    sa, sb = math.hypot(0.05, 0.05) / 1.96, math.hypot(0.25, 0.25) / 1.96
+    wa, wb = 1 / sa**2, 1 / sb**2
+    assert out["pooled"]["value"] == pytest.approx((wa * -0.1 + wb * -0.3) / (wa + wb))
+    assert out["pooled"]["ci95"] == pytest.approx(1.96 / math.sqrt(wa + wb))
+    assert out["runs"]["b"]["difference_over_v_t"] == pytest.approx(-0.3 / terminal_velocity_of("d200um"))
+    assert out["runs_V_slower_beyond_interval"] == ["a"] and out["runs_V_faster_beyond_interval"] == []
+
+
 def test_grid_dependence_tells_a_width_that_follows_the_cells_from_one_that_does_not():
     """_grid_dependence on planted results: one size on 20, 40 and 80 cells of one box whose d_cl
     as found is 5 cells at every grid (p = 1) and, on the common analysis grid, 25 mm at every

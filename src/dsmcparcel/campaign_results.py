@@ -196,6 +196,37 @@ def _fig6(runs: dict[str, CampaignRun], per_run: dict[str, Any], fit: dict[str, 
     return _save(figure, path, 100)
 
 
+def v_minus_inverse_v(runs: dict[str, CampaignRun], per_run: dict[str, Any]) -> dict[str, Any]:
+    """Fig. 3's question in one number: each run's V minus inverse-V mean vertical velocity (both
+    taken relative to the box mean, which cancels) with the hypotenuse of their 95 % intervals,
+    and the inverse-variance weighted mean over the runs, in m/s and in units of each size's v_t.
+    The seed's V clusters move down or slowly up and its inverse-V ones up fast: a negative
+    difference."""
+    rows: dict[str, dict[str, float]] = {}
+    for name, r in per_run.items():
+        v, inv = r["statistics"]["velocity_V_relative"], r["statistics"]["velocity_inverse_V_relative"]
+        if None in (v.get("value"), inv.get("value"), v.get("ci95"), inv.get("ci95")):
+            continue
+        ci = math.hypot(v["ci95"], inv["ci95"])
+        if not ci > 0:
+            continue
+        v_t = terminal_velocity_of(runs[name].size)
+        rows[name] = {"difference": v["value"] - inv["value"], "ci95": ci,
+                      "difference_over_v_t": (v["value"] - inv["value"]) / v_t, "ci95_over_v_t": ci / v_t}
+
+    def pooled(key: str, ci_key: str) -> dict[str, float] | None:
+        if not rows:
+            return None
+        w = np.array([1 / (row[ci_key] / 1.96) ** 2 for row in rows.values()])
+        d = np.array([row[key] for row in rows.values()])
+        return {"value": float(np.sum(w * d) / np.sum(w)), "ci95": float(1.96 / math.sqrt(np.sum(w)))}
+
+    return {"runs": rows, "pooled": pooled("difference", "ci95"),
+            "pooled_over_v_t": pooled("difference_over_v_t", "ci95_over_v_t"),
+            "runs_V_slower_beyond_interval": sorted(n for n, row in rows.items() if row["difference"] < -row["ci95"]),
+            "runs_V_faster_beyond_interval": sorted(n for n, row in rows.items() if row["difference"] > row["ci95"])}
+
+
 def _velocities(runs: dict[str, CampaignRun], per_run: dict[str, Any], path: Path) -> Path:
     figure = _figure((900, 500), 100)
     ax = figure.add_subplot()
@@ -304,6 +335,7 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
     total_wall = sum(r["wall_time"] for r in per_run.values())
     boxes = _box_comparison(runs, per_run)
     grids = _grid_dependence(runs, per_run, common)
+    velocities = v_minus_inverse_v(runs, per_run)
     document = {
         "study": "cluster_campaign",
         "runs_finished": sorted(per_run),
@@ -311,6 +343,7 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         "power_laws": fits,
         "box_variants": boxes,
         "grid_dependence": grids,
+        "V_minus_inverse_V": velocities,
         "total_wall_time": total_wall,
         "runs": {n: {"size": runs[n].size, "solid_fraction": runs[n].solid_fraction, "cells": runs[n].cells,
                      "relaxation_distance": relaxation_distance_of(runs[n].size),
@@ -324,7 +357,7 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
     }
     (results / "record.json").write_text(json.dumps(json_safe(document), indent=1, allow_nan=False) + "\n")
     (results / "README.md").write_text(_markdown(specs, runs, per_run, metric, common, fits, boxes, grids,
-                                                  figures, total_wall))
+                                                  velocities, figures, total_wall))
     say(f"cluster_campaign: {len(per_run)} of {len(specs)} runs analysed; results in {results}")
     return document
 
@@ -389,7 +422,7 @@ def _box_comparison(runs: dict[str, CampaignRun], per_run: dict[str, Any]) -> di
 
 def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: dict[str, Any],
               metric: dict[str, Any], common: dict[str, Any], fits: dict[str, Any], boxes: dict[str, Any],
-              grids: dict[str, Any], figures: list[str], total_wall: float) -> str:
+              grids: dict[str, Any], velocities: dict[str, Any], figures: list[str], total_wall: float) -> str:
     lines = ["# Seed 000's campaign: cluster size against solid fraction and relaxation distance", "",
              "Made by `studies/cluster_campaign.py` (`dsmcparcel.campaign`, `dsmcparcel.campaign_results`); every "
              "number is in `record.json`, each run's in `runs/<name>.json` with its parameters, seed, commit and "
@@ -468,6 +501,14 @@ def _markdown(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], per_run: d
         lines.append(f"| {name} | {_pm(s['velocity_V'])} | {_pm(s['velocity_V_relative'])} | "
                      f"{s['velocity_V'].get('n_clusters', 0)} | {_pm(s['velocity_inverse_V'])} | "
                      f"{_pm(s['velocity_inverse_V_relative'])} | {s['velocity_inverse_V'].get('n_clusters', 0)} |")
+    pooled, scaled = velocities["pooled"], velocities["pooled_over_v_t"]
+    if pooled is not None:
+        lines += ["", f"V minus inverse V, pooled over {len(velocities['runs'])} runs (inverse-variance weights, 95 %): "
+                  f"{pooled['value']:+.3g} ± {pooled['ci95']:.2g} m/s; in units of each size's v_t "
+                  f"{scaled['value']:+.3g} ± {scaled['ci95']:.2g}. Runs with V slower than inverse V beyond "
+                  f"the interval: {len(velocities['runs_V_slower_beyond_interval'])}; faster: "
+                  f"{len(velocities['runs_V_faster_beyond_interval'])}. The seed's V clusters move down or "
+                  "slowly up, its inverse-V ones up fast (a negative difference)."]
     lines += ["", "## Slip against clustering degree", "",
               "| run | slip (m/s) | clustering degree | normalised variance | driving gradient (Pa/m) |",
               "|---|---|---|---|---|"]
