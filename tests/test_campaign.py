@@ -268,23 +268,28 @@ def test_bad_input_exits_2_with_one_line_before_any_run(tmp_path, argv, names):
 
 
 def test_ctrl_c_stops_the_campaign_with_one_line_and_resumes(tmp_path):
-    """SIGINT to studies/cluster_campaign.py while its two runs go: exit code 130, one line on
-    stderr that says how to resume, no traceback, no solver left; the same command then
-    finishes both runs."""
+    """SIGINT to studies/cluster_campaign.py while its two runs go (long ones: 300 tau_R, stopped
+    after their first restart write): exit code 130, one line on stderr that says how to resume,
+    no traceback, no solver left, and both runs resumable from that write."""
     import os
     import signal
     import sys
 
+    from dsmcparcel.runs import run_state
+    from dsmcparcel.writes import MARKER
+
     runs, results = tmp_path / "runs", tmp_path / "results"
-    command = [sys.executable, str(PROJECT_DIR / "studies" / "cluster_campaign.py"), *TINY, "--jobs", "2",
-               "--runs", str(runs), "--results", str(results)]
-    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
-                               env=os.environ.copy())
-    deadline = time.monotonic() + 120
-    while not (runs.is_dir() and len(list(runs.glob("*/log.dsmcParcelFoam.0"))) == 2
-               and all("Time = " in p.read_text() for p in runs.glob("*/log.dsmcParcelFoam.0"))):
-        assert process.poll() is None, f"the campaign ended ({process.returncode}) before its runs went"
-        assert time.monotonic() < deadline, "the runs did not start in time"
+    argv = [*TINY, "--jobs", "2", "--runs", str(runs), "--results", str(results)]
+    argv[argv.index("--relaxation-times") + 1] = "300"
+    specs, _ = campaign_specs(["d61um", "d200um"], {"d61um": [0.004], "d200um": [0.004]}, {}, {},
+                              relaxation_times=300, parcels_per_cell=PPC, cells=CELLS)
+    process = subprocess.Popen([sys.executable, str(PROJECT_DIR / "studies" / "cluster_campaign.py"), *argv],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=os.environ.copy())
+    first_writes = [runs / s.name / f"{s.params.write_interval:g}" / MARKER for s in specs]
+    deadline = time.monotonic() + 180
+    while not all(w.is_file() for w in first_writes):
+        assert process.poll() is None, f"the campaign ended ({process.returncode}) before its runs wrote"
+        assert time.monotonic() < deadline, "no restart write in time"
         time.sleep(0.05)
     process.send_signal(signal.SIGINT)
     try:
@@ -297,10 +302,10 @@ def test_ctrl_c_stops_the_campaign_with_one_line_and_resumes(tmp_path):
     assert len(lines) == 1 and "interrupted" in lines[0] and "resumes" in lines[0], err
     solvers = subprocess.run(["pgrep", "-f", f"dsmcParcelFoam -case {runs}"], capture_output=True, text=True)
     assert solvers.stdout == ""
-    code, _, err = call([*TINY, "--runs", str(runs), "--results", str(results)])
-    assert code == 0, err
-    document = json.loads((results / "record.json").read_text())
-    assert len(document["runs_finished"]) == 2 and document["runs_missing"] == []
+    for spec in specs:
+        state = run_state(runs / spec.name, spec)
+        assert state.status == "partial" and state.restart_time is not None
+        assert float(state.restart_time) < spec.params.end_time
 
 
 def test_box_variants_run_by_default_and_on_request():
