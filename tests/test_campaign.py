@@ -283,8 +283,11 @@ def test_ctrl_c_stops_the_campaign_with_one_line_and_resumes(tmp_path):
     argv[argv.index("--relaxation-times") + 1] = "300"
     specs, _ = campaign_specs(["d61um", "d200um"], {"d61um": [0.004], "d200um": [0.004]}, {}, {},
                               relaxation_times=300, parcels_per_cell=PPC, cells=CELLS)
+    # SIGINT as at a terminal, also where the suite itself was started in the background (a shell
+    # without job control starts its background commands with SIGINT ignored, and they inherit it)
     process = subprocess.Popen([sys.executable, str(PROJECT_DIR / "studies" / "cluster_campaign.py"), *argv],
-                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=os.environ.copy())
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=os.environ.copy(),
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     first_writes = [runs / s.name / f"{s.params.write_interval:g}" / MARKER for s in specs]
     deadline = time.monotonic() + 180
     while not all(w.is_file() for w in first_writes):

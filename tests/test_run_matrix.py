@@ -525,8 +525,10 @@ def test_interrupted_matrix_of_two_jobs_stops_its_runs_and_resumes(tmp_path):
     """Ctrl-C reaches only the matrix's main thread: it must stop the solvers of the other
     threads too (they ran on to their end before) and leave both runs resumable."""
     specs = [tiny_spec(f"job{i}", end_time=2.0, seed=i + 1) for i in (1, 2)]
+    # SIGINT as at a terminal, also where the suite was started in the background with it ignored
     process = subprocess.Popen([sys.executable, "-c", _MATRIX_RUNNER, str(tmp_path),
-                                json.dumps([s.fingerprint() for s in specs])], env=os.environ.copy())
+                                json.dumps([s.fingerprint() for s in specs])], env=os.environ.copy(),
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     first_writes = [tmp_path / "runs" / s.name / "0.025" / MARKER for s in specs]
     deadline = time.monotonic() + 120
     while not all(w.is_file() for w in first_writes):
