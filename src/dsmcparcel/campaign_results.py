@@ -307,9 +307,6 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
     per_run, metric, common = _analyse(specs, runs, runs_dir, results, say)
     results.mkdir(parents=True, exist_ok=True)
 
-    def points(names: Sequence[str], source: dict[str, Any]) -> list[tuple[float, float, float]]:
-        return _points(names, source, runs)
-
     in_own_box = {n: r for n, r in per_run.items() if not runs[n].is_box_variant}
     main_cells = next(iter(runs.values())).reference if runs else REFERENCE_CELLS
     fits: dict[str, Any] = _reference_fits(runs, per_run)
@@ -319,11 +316,11 @@ def write_results(specs: Sequence[RunSpec], runs: dict[str, CampaignRun], runs_d
         names = [n for n in in_own_box if runs[n].cells == cells and runs[n].size in variant_sizes
                  and any(runs[m].is_variant and runs[m].solid_fraction == runs[n].solid_fraction
                          for m in in_own_box)]
-        fits[f"{cells} x {cells} cells (thresholds in cells)"] = power_law_of(points(names, per_run))
+        fits[f"{cells} x {cells} cells (thresholds in cells)"] = power_law_of(_points(names, per_run, runs))
         src = per_run if cells == main_cells else metric
-        fits[f"{cells} x {cells} cells (thresholds in metres)"] = power_law_of(points(names, src))
+        fits[f"{cells} x {cells} cells (thresholds in metres)"] = power_law_of(_points(names, src, runs))
         fits[f"{cells} x {cells} cells (analysed on the coarsest variant's grid)"] = power_law_of(
-            points(names, common))
+            _points(names, common, runs))
 
     figures = [
         _fig5(runs, per_run, results / "fig5_size_vs_solid_fraction.png").name,

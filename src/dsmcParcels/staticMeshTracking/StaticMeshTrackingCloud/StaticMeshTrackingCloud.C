@@ -143,8 +143,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
     // model: without one, the step's sums (no collision moments) are taken
     // here; with one, the cell occupancy it reads is filled here
     const bool collides = collisionModelActive();
-    const bool sumHere = !collides;
-    if (sumHere)
+    if (!collides)
     {
         sums_.reset(this->mesh().nCells(), false);
     }
@@ -194,7 +193,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
             {
                 if (!td.switchProcessor)
                 {
-                    if (sumHere)
+                    if (!collides)
                     {
                         sums_.add(p);
                     }
@@ -308,7 +307,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
         }
     }
 
-    if (sumHere)
+    if (!collides)
     {
         checkParcelCount(sums_);
         sums_.reduce();

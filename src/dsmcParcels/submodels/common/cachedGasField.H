@@ -29,9 +29,7 @@ Description
 #define cachedGasField_H
 
 #include "fvMesh.H"
-#include "interpolation.H"
-#include "interpolationCell.H"
-#include "GeometricField.H"
+#include "gasFieldAtParcel.H"
 
 namespace Foam
 {
@@ -50,13 +48,8 @@ class cachedGasField
     //- Whether this holder created the registered field
     bool owner_;
 
-    //- Interpolation of the field while cached
-    autoPtr<interpolation<Type>> interpPtr_;
-
-    //- The field's cell values while cached, when the interpolation is
-    //  interpolationCell (which returns them): read directly, without its
-    //  virtual call
-    const Field<Type>* cellValues_;
+    //- The field at the parcels while cached
+    gasFieldAtParcel<Type> atParcel_;
 
 
 public:
@@ -66,8 +59,7 @@ public:
         name_(name),
         scheme_(scheme),
         owner_(false),
-        interpPtr_(nullptr),
-        cellValues_(nullptr)
+        atParcel_()
     {}
 
     cachedGasField(const cachedGasField& f)
@@ -75,8 +67,7 @@ public:
         name_(f.name_),
         scheme_(f.scheme_),
         owner_(false),
-        interpPtr_(nullptr),
-        cellValues_(nullptr)
+        atParcel_()
     {}
 
     //- Register the field (computing it with make() unless another holder
@@ -92,17 +83,13 @@ public:
         }
 
         const fieldType& field = mesh.lookupObject<fieldType>(name_);
-        interpPtr_.reset(interpolation<Type>::New(scheme_, field).ptr());
-        cellValues_ =
-            isA<interpolationCell<Type>>(*interpPtr_)
-          ? &field.primitiveField()
-          : nullptr;
+        atParcel_.set(interpolation<Type>::New(scheme_, field), field);
     }
 
     //- Drop the interpolation; check the field out if this holder made it
     void release(const fvMesh& mesh)
     {
-        interpPtr_.clear();
+        atParcel_.clear();
 
         if (owner_ && mesh.foundObject<fieldType>(name_))
         {
@@ -114,18 +101,14 @@ public:
     //- The interpolation (valid between acquire and release)
     const interpolation<Type>& interp() const
     {
-        return *interpPtr_;
+        return atParcel_.interp();
     }
 
-    //- The field at a particle (valid between acquire and release): the
-    //  interpolation's value, the cell value read directly for "cell"
+    //- The field at a particle (valid between acquire and release)
     template<class ParticleType>
     inline Type at(const ParticleType& p) const
     {
-        return
-            cellValues_
-          ? (*cellValues_)[p.cell()]
-          : interpPtr_->interpolate(p.coordinates(), p.currentTetIndices());
+        return atParcel_.at(p);
     }
 };
 

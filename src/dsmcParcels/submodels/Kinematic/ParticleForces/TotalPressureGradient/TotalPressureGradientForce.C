@@ -15,7 +15,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "TotalPressureGradientForce.H"
-#include "interpolationCell.H"
 #include "mathematicalConstants.H"
 #include "particleForceCoeffs.H"
 
@@ -34,8 +33,7 @@ Foam::TotalPressureGradientForce<CloudType>::TotalPressureGradientForce
     ParticleForce<CloudType>(owner, mesh, dict, typeName, false),
     coeffsDict_(particleForceCoeffs(dict, typeName, {"gradp"})),
     gradpName_(coeffsDict_.template getOrDefault<word>("gradp", "gradp")),
-    gradpInterpPtr_(nullptr),
-    gradpCellValues_(nullptr)
+    gradpAtParcel_()
 {}
 
 
@@ -48,8 +46,7 @@ Foam::TotalPressureGradientForce<CloudType>::TotalPressureGradientForce
     ParticleForce<CloudType>(pf),
     coeffsDict_(pf.coeffsDict_),
     gradpName_(pf.gradpName_),
-    gradpInterpPtr_(nullptr),
-    gradpCellValues_(nullptr)
+    gradpAtParcel_()
 {}
 
 
@@ -71,23 +68,19 @@ void Foam::TotalPressureGradientForce<CloudType>::cacheFields(const bool store)
                 << "solver has not registered" << exit(FatalIOError);
         }
 
-        gradpInterpPtr_.reset
+        gradpAtParcel_.set
         (
             interpolation<vector>::New
             (
                 this->owner().solution().interpolationSchemes(),
                 *gradpPtr
-            ).ptr()
+            ),
+            *gradpPtr
         );
-        gradpCellValues_ =
-            isA<interpolationCell<vector>>(*gradpInterpPtr_)
-          ? &gradpPtr->primitiveField()
-          : nullptr;
     }
     else
     {
-        gradpInterpPtr_.clear();
-        gradpCellValues_ = nullptr;
+        gradpAtParcel_.clear();
     }
 }
 
@@ -104,10 +97,7 @@ Foam::forceSuSp Foam::TotalPressureGradientForce<CloudType>::calcCoupled
 ) const
 {
     // Eq. 3, first term
-    const vector gradp =
-        gradpCellValues_
-      ? (*gradpCellValues_)[p.cell()]
-      : gradpInterpPtr_->interpolate(p.coordinates(), p.currentTetIndices());
+    const vector gradp = gradpAtParcel_.at(p);
 
     return forceSuSp(-(pi/6)*pow3(p.d())*gradp, 0);
 }

@@ -41,7 +41,7 @@ Usage
 #define TotalPressureGradientForce_H
 
 #include "ParticleForce.H"
-#include "cachedGasField.H"
+#include "gasFieldAtParcel.H"
 #include "volFields.H"
 
 namespace Foam
@@ -60,12 +60,8 @@ class TotalPressureGradientForce
         //- Name of the pressure-gradient field [Pa/m]
         const word gradpName_;
 
-        //- Its interpolation while cached
-        autoPtr<interpolation<vector>> gradpInterpPtr_;
-
-        //- Its cell values while cached, when the interpolation is
-        //  interpolationCell (read directly, without its virtual call)
-        const vectorField* gradpCellValues_;
+        //- It at the parcels while cached
+        gasFieldAtParcel<vector> gradpAtParcel_;
 
 public:
 
