@@ -104,6 +104,13 @@ public:
         return atParcel_.interp();
     }
 
+    //- The field's cell values when interpolated by cell, else null
+    //  (valid between acquire and release)
+    const Field<Type>* cellValues() const
+    {
+        return atParcel_.cellValues();
+    }
+
     //- The field at a particle (valid between acquire and release)
     template<class ParticleType>
     inline Type at(const ParticleType& p) const

@@ -76,6 +76,13 @@ public:
         return *interpPtr_;
     }
 
+    //- The field's cell values while set and interpolated by cell, else
+    //  null
+    const Field<Type>* cellValues() const
+    {
+        return cellValues_;
+    }
+
     //- The field at a particle (valid while set)
     template<class ParticleType>
     inline Type at(const ParticleType& p) const

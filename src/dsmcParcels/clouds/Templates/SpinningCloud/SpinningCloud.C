@@ -381,7 +381,9 @@ void Foam::SpinningCloud<CloudType>::motion
 )
 {
     torqueModel_->cacheFields(true);
+    gasCells_.set(td);
     CloudType::motion(cloud, td);
+    gasCells_.clear();
     torqueModel_->cacheFields(false);
 }
 

@@ -53,6 +53,7 @@ SourceFiles
 #include "volFieldsFwd.H"
 #include "ParticleTorqueModel.H"
 #include "ParcelForceList.H"
+#include "gasCellValues.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -98,6 +99,9 @@ private:
 
         //- The particle forces as the parcels call them
         autoPtr<parcelForceListType> parcelForces_;
+
+        //- The gas values of the parcels' cells during the motion
+        gasCellValues gasCells_;
 
 
     // Private Member Functions
@@ -178,6 +182,10 @@ public:
             //- The particle forces as the parcels call them
             inline const parcelForceListType& parcelForces() const;
 
+            //- The gas values of the parcels' cells, read directly during
+            //  the motion where they are interpolated by cell
+            inline const gasCellValues& gasCells() const;
+
 
         // What the coupled solver asks of the parcels (from the step's sums)
 
@@ -209,7 +217,8 @@ public:
             //- Evolve the cloud
             void evolve();
 
-            //- Particle motion, with the torque model's fields cached
+            //- Particle motion, with the torque model's fields cached and
+            //  the gas cell values read directly where they can be
             template<class TrackCloudType>
             void motion
             (

@@ -30,4 +30,12 @@ Foam::SpinningCloud<CloudType>::parcelForces() const
 }
 
 
+template<class CloudType>
+inline const Foam::gasCellValues&
+Foam::SpinningCloud<CloudType>::gasCells() const
+{
+    return gasCells_;
+}
+
+
 // ************************************************************************* //

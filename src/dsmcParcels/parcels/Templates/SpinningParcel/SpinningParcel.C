@@ -250,6 +250,9 @@ bool Foam::SpinningParcel<ParcelType>::move
     // geometry on static meshes; identical results)
     const staticMeshTracker& tracker = cloud.tracker();
 
+    // NoDispersion leaves the gas velocity as it is: no call for it
+    const bool disperse = cloud.dispersion().active();
+
     while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
     {
         // The start position (for the cloud functions) and, from it, the
@@ -292,7 +295,11 @@ bool Foam::SpinningParcel<ParcelType>::move
         if (dt > ROOTVSMALL)
         {
             p.setCellValues(cloud, ttd);
-            p.calcDispersion(cloud, ttd, dt);
+
+            if (disperse)
+            {
+                p.calcDispersion(cloud, ttd, dt);
+            }
 
             if (solution.cellValueSourceCorrection())
             {

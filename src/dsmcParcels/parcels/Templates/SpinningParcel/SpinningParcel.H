@@ -40,6 +40,7 @@ SourceFiles
 #define SpinningParcel_H
 
 #include "particle.H"
+#include "gasCellValues.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -206,6 +207,15 @@ public:
 
 
         // Tracking
+
+            //- KinematicParcel::setCellValues, with the gas cell values
+            //  read directly where the cloud interpolates them by cell
+            template<class TrackCloudType>
+            inline void setCellValues
+            (
+                TrackCloudType& cloud,
+                trackingData& td
+            );
 
             //- Move the parcel; the displacement is tracked in the flow plane
             template<class TrackCloudType>

@@ -86,4 +86,43 @@ inline Foam::scalar Foam::SpinningParcel<ParcelType>::momentOfInertia() const
 }
 
 
+template<class ParcelType>
+template<class TrackCloudType>
+inline void Foam::SpinningParcel<ParcelType>::setCellValues
+(
+    TrackCloudType& cloud,
+    trackingData& td
+)
+{
+    const gasCellValues& gas = cloud.gasCells();
+
+    if (!gas.direct())
+    {
+        ParcelType::setCellValues(cloud, td);
+        return;
+    }
+
+    // As KinematicParcel::setCellValues with interpolationCell
+    const label celli = this->cell();
+
+    td.rhoc() = gas.rho(celli);
+
+    if (td.rhoc() < cloud.constProps().rhoMin())
+    {
+        if (ParcelType::debug)
+        {
+            WarningInFunction
+                << "Limiting observed density in cell " << celli
+                << " to " << cloud.constProps().rhoMin() <<  nl << endl;
+        }
+
+        td.rhoc() = cloud.constProps().rhoMin();
+    }
+
+    td.Uc() = gas.U(celli);
+
+    td.muc() = gas.mu(celli);
+}
+
+
 // ************************************************************************* //

@@ -73,7 +73,9 @@ Foam::SaffmanLiftForce<CloudType>::SaffmanLiftForce
     ParticleForce<CloudType>(pf),
     horizontal_(pf.horizontal_),
     vertical_(pf.vertical_),
-    gradUc_(pf.gradUc_)
+    gradUc_(pf.gradUc_),
+    shearRate_(),
+    rootShearRate_()
 {}
 
 
@@ -86,10 +88,24 @@ void Foam::SaffmanLiftForce<CloudType>::cacheFields(const bool store)
     {
         const volVectorField& Uc = this->owner().U();
         gradUc_.acquire(this->mesh(), [&Uc](){ return fvc::grad(Uc); });
+
+        const tensorField* gradUCells = gradUc_.cellValues();
+        if (gradUCells)
+        {
+            shearRate_.setSize(gradUCells->size());
+            rootShearRate_.setSize(gradUCells->size());
+            forAll(*gradUCells, celli)
+            {
+                shearRate_[celli] = shearRate((*gradUCells)[celli]);
+                rootShearRate_[celli] = sqrt(mag(shearRate_[celli]));
+            }
+        }
     }
     else
     {
         gradUc_.release(this->mesh());
+        shearRate_.clear();
+        rootShearRate_.clear();
     }
 }
 
@@ -105,11 +121,19 @@ Foam::forceSuSp Foam::SaffmanLiftForce<CloudType>::calcCoupled
     const scalar muc
 ) const
 {
-    // du_Rz/dy: horizontal derivative of the vertical gas velocity
-    // (grad(U)_ij = d u_j/d x_i)
-    const tensor gradU =
-        gradUc_.at(p);
-    const scalar G = horizontal_ & gradU & vertical_;
+    // du_Rz/dy and sqrt(|du_Rz/dy|): of the parcel's cell, or from the
+    // gradient interpolated to the parcel
+    scalar G, rootMagG;
+    if (shearRate_.size())
+    {
+        G = shearRate_[p.cell()];
+        rootMagG = rootShearRate_[p.cell()];
+    }
+    else
+    {
+        G = shearRate(gradUc_.at(p));
+        rootMagG = sqrt(mag(G));
+    }
 
     if (mag(G) < VSMALL)
     {
@@ -120,7 +144,7 @@ Foam::forceSuSp Foam::SaffmanLiftForce<CloudType>::calcCoupled
 
     // Eq. 7
     const scalar FLGy =
-        1.62*uRz*sqr(p.d())*sqrt(td.rhoc()*muc)*G/sqrt(mag(G));
+        1.62*uRz*sqr(p.d())*sqrt(td.rhoc()*muc)*G/rootMagG;
 
     return forceSuSp(FLGy*horizontal_, 0);
 }

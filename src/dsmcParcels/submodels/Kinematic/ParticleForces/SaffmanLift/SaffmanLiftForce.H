@@ -63,6 +63,22 @@ class SaffmanLiftForce
         //- Gas velocity gradient
         mutable cachedGasField<tensor> gradUc_;
 
+        //- While the gradient is cached and interpolated by cell: per cell
+        //  du_Rz/dy and sqrt(|du_Rz/dy|), which every parcel of the cell
+        //  would otherwise compute again
+        scalarField shearRate_;
+        scalarField rootShearRate_;
+
+
+    // Private Member Functions
+
+        //- du_Rz/dy, the horizontal derivative of the vertical gas velocity,
+        //  of the gradient grad(U)_ij = d u_j/d x_i
+        scalar shearRate(const tensor& gradU) const
+        {
+            return horizontal_ & gradU & vertical_;
+        }
+
 public:
 
     //- Runtime type information
