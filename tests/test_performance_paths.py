@@ -3,8 +3,9 @@
 The cloud uses the stored tet geometry automatically on a static mesh
 (``cacheTetGeometry`` in the cloud's solution dictionary, default on; off:
 every track goes through particle::trackToFace) and calls the seed forces
-directly when every selected force is one (``fastForces``, default on;
-off: ParticleForceList's virtual calls).  Same case, all seed forces,
+directly when every selected force is one, reading the gas values of a
+parcel's cell directly where they are interpolated by cell (``fastForces``,
+default on; off: ParticleForceList's virtual calls and the interpolations).  Same case, all seed forces,
 torque and DSMC collisions, parcels crossing faces and both cyclic pairs:
 the two must agree to round-off.  Parcels are also put in cell order
 (``reorderInterval``): that changes only the order of the cell sums.

@@ -36,18 +36,10 @@ void Foam::SpinningCloud<CloudType>::setModels()
 template<class CloudType>
 void Foam::SpinningCloud<CloudType>::setParcelForces(const bool report)
 {
-    parcelForces_.reset
-    (
-        new parcelForceListType
-        (
-            this->forces(),
-            this->solution().dict().template getOrDefault<bool>
-            (
-                "fastForces",
-                true
-            )
-        )
-    );
+    fastForces_ =
+        this->solution().dict().template getOrDefault<bool>("fastForces", true);
+
+    parcelForces_.reset(new parcelForceListType(this->forces(), fastForces_));
 
     if (report)
     {
@@ -134,7 +126,10 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(cloudName, rho, U, mu, g, false),
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
-    parcelForces_(nullptr)
+    parcelForces_(nullptr),
+    fastForces_(true),
+    gasCells_(),
+    disperse_(true)
 {
     if (this->solution().active())
     {
@@ -162,7 +157,10 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(c, name),
     cloudCopyPtr_(nullptr),
     torqueModel_(c.torqueModel_->clone()),
-    parcelForces_(nullptr)
+    parcelForces_(nullptr),
+    fastForces_(true),
+    gasCells_(),
+    disperse_(true)
 {
     setParcelForces(false);
 }
@@ -179,7 +177,10 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(mesh, name, c),
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
-    parcelForces_(nullptr)
+    parcelForces_(nullptr),
+    fastForces_(true),
+    gasCells_(),
+    disperse_(true)
 {}
 
 
@@ -381,7 +382,11 @@ void Foam::SpinningCloud<CloudType>::motion
 )
 {
     torqueModel_->cacheFields(true);
-    gasCells_.set(td);
+    if (fastForces_)
+    {
+        gasCells_.set(td);
+    }
+    disperse_ = this->dispersion().active();
     CloudType::motion(cloud, td);
     gasCells_.clear();
     torqueModel_->cacheFields(false);

@@ -100,8 +100,17 @@ private:
         //- The particle forces as the parcels call them
         autoPtr<parcelForceListType> parcelForces_;
 
+        //- The fast paths of the parcel step are taken (solution keyword
+        //  fastForces, default true): the seed forces called directly and
+        //  the gas values of cell-interpolated fields read directly
+        bool fastForces_;
+
         //- The gas values of the parcels' cells during the motion
         gasCellValues gasCells_;
+
+        //- The dispersion model changes the gas velocity a parcel sees
+        //  (not NoDispersion), as of the start of the motion
+        bool disperse_;
 
 
     // Private Member Functions
@@ -114,7 +123,8 @@ private:
         void setModels();
 
         //- The parcels' force list (solution dictionary keyword fastForces,
-        //  default true: seed forces called directly where all are)
+        //  default true: seed forces called directly where all are, and
+        //  the gas cell values read directly where interpolated by cell)
         void setParcelForces(const bool report);
 
         //- Stop with a clear message on impossible parcel properties
@@ -185,6 +195,9 @@ public:
             //- The gas values of the parcels' cells, read directly during
             //  the motion where they are interpolated by cell
             inline const gasCellValues& gasCells() const;
+
+            //- The parcels call the dispersion model (it is not none)
+            inline bool disperse() const;
 
 
         // What the coupled solver asks of the parcels (from the step's sums)

@@ -38,4 +38,11 @@ Foam::SpinningCloud<CloudType>::gasCells() const
 }
 
 
+template<class CloudType>
+inline bool Foam::SpinningCloud<CloudType>::disperse() const
+{
+    return disperse_;
+}
+
+
 // ************************************************************************* //

@@ -250,9 +250,6 @@ bool Foam::SpinningParcel<ParcelType>::move
     // geometry on static meshes; identical results)
     const staticMeshTracker& tracker = cloud.tracker();
 
-    // NoDispersion leaves the gas velocity as it is: no call for it
-    const bool disperse = cloud.dispersion().active();
-
     while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
     {
         // The start position (for the cloud functions) and, from it, the
@@ -296,7 +293,8 @@ bool Foam::SpinningParcel<ParcelType>::move
         {
             p.setCellValues(cloud, ttd);
 
-            if (disperse)
+            // NoDispersion leaves the gas velocity as it is: no call
+            if (cloud.disperse())
             {
                 p.calcDispersion(cloud, ttd, dt);
             }
