@@ -141,33 +141,31 @@ public:
         template<class ParcelType>
         inline void add(const ParcelType& p)
         {
-            const scalar np = p.nParticle();
-            const scalar m = p.mass();
             const label celli = p.cell();
-
-            const vector& U = p.U();
-
-            cellVolume[celli] += np*p.volume();
-            cellMass[celli] += np*m;
-            cellParticles[celli] += np;
-            cellParticlesU[celli] += np*U;
-
-            mass += np*m;
-            momentum += np*m*U;
-            nParticle += np;
-            kineticEnergy += np*0.5*m*(U & U);
-            rotationalEnergy += 0.5*np*p.momentOfInertia()*magSqr(p.omega());
-            minRhoD2 = min(minRhoD2, p.rho()*sqr(p.d()));
+            running r(load(celli));
+            r.add(p, collisionMoments);
+            store(celli, r);
             ++nParcels;
+        }
 
-            if (collisionMoments)
+        //- Add the parcels of cell celli in turn, as add() does, with the
+        //  running sums in registers over the cell: add() stores them
+        //  after each parcel, since the cell arrays might alias them.  The
+        //  same operations in the same order: the same sums to the bit.
+        template<class ParcelType>
+        inline void addCell
+        (
+            const label celli,
+            const UList<ParcelType*>& parcels
+        )
+        {
+            running r(load(celli));
+            for (const ParcelType* p : parcels)
             {
-                const scalar wm = np*m;
-                cellParticlesD2[celli] += np*sqr(p.d());
-                cellParticlesU2[celli] += np*magSqr(U);
-                massU2 += wm*cmptMultiply(U, U);
-                massSpeed += wm*mag(U);
+                r.add(*p, collisionMoments);
             }
+            store(celli, r);
+            nParcels += parcels.size();
         }
 
         //- Sum the cloud totals over the processors (the cell sums stay
@@ -189,6 +187,91 @@ public:
                 }
                 reduced = true;
             }
+        }
+
+private:
+
+    // Private types
+
+        //- The sums one parcel adds to: its cell's and the cloud's
+        struct running
+        {
+            scalar cellVolume, cellMass, cellParticles;
+            vector cellParticlesU;
+            scalar cellParticlesD2, cellParticlesU2;
+            scalar mass;
+            vector momentum;
+            scalar nParticle, kineticEnergy, rotationalEnergy, minRhoD2;
+            vector massU2;
+            scalar massSpeed;
+
+            template<class ParcelType>
+            inline void add(const ParcelType& p, const bool moments)
+            {
+                const scalar np = p.nParticle();
+                const scalar m = p.mass();
+                const vector& U = p.U();
+
+                cellVolume += np*p.volume();
+                cellMass += np*m;
+                cellParticles += np;
+                cellParticlesU += np*U;
+                mass += np*m;
+                momentum += np*m*U;
+                nParticle += np;
+                kineticEnergy += np*0.5*m*(U & U);
+                rotationalEnergy +=
+                    0.5*np*p.momentOfInertia()*magSqr(p.omega());
+                minRhoD2 = min(minRhoD2, p.rho()*sqr(p.d()));
+
+                if (moments)
+                {
+                    const scalar wm = np*m;
+                    cellParticlesD2 += np*sqr(p.d());
+                    cellParticlesU2 += np*magSqr(U);
+                    massU2 += wm*cmptMultiply(U, U);
+                    massSpeed += wm*mag(U);
+                }
+            }
+        };
+
+
+    // Private Member Functions
+
+        //- The running sums of cell celli and the cloud
+        running load(const label celli) const
+        {
+            return running
+            {
+                cellVolume[celli], cellMass[celli], cellParticles[celli],
+                cellParticlesU[celli],
+                collisionMoments ? cellParticlesD2[celli] : 0,
+                collisionMoments ? cellParticlesU2[celli] : 0,
+                mass, momentum, nParticle, kineticEnergy, rotationalEnergy,
+                minRhoD2, massU2, massSpeed
+            };
+        }
+
+        //- Store the running sums of cell celli and the cloud
+        void store(const label celli, const running& r)
+        {
+            cellVolume[celli] = r.cellVolume;
+            cellMass[celli] = r.cellMass;
+            cellParticles[celli] = r.cellParticles;
+            cellParticlesU[celli] = r.cellParticlesU;
+            if (collisionMoments)
+            {
+                cellParticlesD2[celli] = r.cellParticlesD2;
+                cellParticlesU2[celli] = r.cellParticlesU2;
+            }
+            mass = r.mass;
+            momentum = r.momentum;
+            nParticle = r.nParticle;
+            kineticEnergy = r.kineticEnergy;
+            rotationalEnergy = r.rotationalEnergy;
+            minRhoD2 = r.minRhoD2;
+            massU2 = r.massU2;
+            massSpeed = r.massSpeed;
         }
 };
 

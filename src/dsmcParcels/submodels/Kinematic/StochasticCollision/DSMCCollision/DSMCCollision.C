@@ -202,10 +202,7 @@ void Foam::DSMCCollision<CloudType>::collide
             collideCell(cellParcels, V[celli], dt, stats);
         }
 
-        for (const parcelType* p : cellParcels)
-        {
-            sums.add(*p);
-        }
+        sums.addCell(celli, cellParcels);
     }
 
     provider.endSums();
