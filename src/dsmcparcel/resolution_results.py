@@ -245,6 +245,11 @@ def write_results(specs: Sequence[RunSpec], along: dict[str, list[str]], runs: P
     errors = axis_errors(along, per_run, axis_values)
     verdicts = {stat: cheapest_within(errors, wall, stat) for stat in STATISTICS}
     alike = {stat: cheapest_indistinguishable(errors, wall, stat) for stat in STATISTICS}
+    simulated = {spec.name: spec.params.end_time for spec in specs}
+    for by_axis in [*verdicts.values(), *alike.values()]:
+        for v in by_axis.values():
+            if v and "run" in v:
+                v["wall_per_simulated_second"] = v["wall_time"] / simulated[v["run"]]
     results.mkdir(parents=True, exist_ok=True)
     plots = [_plot(stat, errors, wall, results / f"error_{stat}.png").name for stat in STATISTICS]
     document = {
@@ -326,7 +331,8 @@ def _markdown(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]], erro
         for axis in (a for a in errors if a != "seed"):
             v = by_axis.get(axis, {})
             if v.get("verdict") == "converged":
-                cells.append(f"{v['value']:g} ({v['wall_time']:.0f} s)")
+                cells.append(f"{v['value']:g} ({v['wall_time']:.0f} s, {v['wall_per_simulated_second']:.0f} s "
+                             "per simulated s)")
             else:
                 cells.append(f"{v.get('verdict', '–')}: {v.get('why', '')}")
         lines.append(f"| {STATISTICS[stat][0]} | " + " | ".join(cells) + " |")
@@ -334,7 +340,8 @@ def _markdown(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]], erro
     lines += ["", "## Cheapest setting indistinguishable from the finest at these windows", "",
               "The coarsest run of each axis that, with every finer run, differs from the axis's finest run by "
               "no more than the statistical part of the difference (95 %); none where the next coarser run "
-              "already differs, or where an order shows (then every run differs from the extrapolation).", "",
+              "already differs, or where an order shows (then every run differs from the extrapolation). "
+              "Costs are the run's wall time (one core) and that per second of simulated time.", "",
               "| statistic | " + " | ".join(axes) + " |", "|---|" + "---|" * len(axes)]
     for stat, by_axis in alike.items():
         cells = []
@@ -342,7 +349,7 @@ def _markdown(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]], erro
             v = by_axis.get(axis)
             cells.append("none" if v is None else
                          f"{v['value']:g} ({_fmt(v['error'], '.0%')} ± {_fmt(v['statistical_part'], '.0%')}, "
-                         f"{v['wall_time']:.0f} s)")
+                         f"{v['wall_time']:.0f} s, {v['wall_per_simulated_second']:.0f} s per simulated s)")
         lines.append(f"| {STATISTICS[stat][0]} | " + " | ".join(cells) + " |")
     lines += ["", "## Plots", ""] + [f"![{p}]({p})" for p in plots] + [""]
     return "\n".join(lines)
