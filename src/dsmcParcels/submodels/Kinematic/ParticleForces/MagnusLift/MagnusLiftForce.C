@@ -70,7 +70,7 @@ void Foam::MagnusLiftForce<CloudType>::cacheFields(const bool store)
 
 
 template<class CloudType>
-Foam::forceSuSp Foam::MagnusLiftForce<CloudType>::calcCoupled
+inline Foam::forceSuSp Foam::MagnusLiftForce<CloudType>::calcCoupled
 (
     const typename CloudType::parcelType& p,
     const typename CloudType::parcelType::trackingData& td,

@@ -111,7 +111,7 @@ void Foam::SaffmanLiftForce<CloudType>::cacheFields(const bool store)
 
 
 template<class CloudType>
-Foam::forceSuSp Foam::SaffmanLiftForce<CloudType>::calcCoupled
+inline Foam::forceSuSp Foam::SaffmanLiftForce<CloudType>::calcCoupled
 (
     const typename CloudType::parcelType& p,
     const typename CloudType::parcelType::trackingData& td,
