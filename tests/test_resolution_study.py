@@ -105,8 +105,17 @@ def test_sweep_records_every_run_with_its_statistics(sweep):
         # only within 10 %
         weight = mixture_weight(spec.params)
         assert abs(-run["statistics"]["driving_gradient"]["value"] / weight - 1) < 0.1, spec.name
+    # each cheapest setting carries its cost per second of simulated time
+    by_name = {s.name: s for s in specs}
+    for table in ("cheapest_within_5_percent", "cheapest_within_statistical_error"):
+        for by_axis in document[table].values():
+            for v in by_axis.values():
+                if v and "run" in v:
+                    assert v["wall_per_simulated_second"] == pytest.approx(
+                        document["runs"][v["run"]]["wall_time"] / by_name[v["run"]].params.end_time)
     readme = (results / "README.md").read_text()
     assert all(name in readme for name in names)
+    assert "per simulated s" in readme
     for stat in STATISTICS:
         assert f"error_{stat}.png" in document["plots"]
     for plot in document["plots"]:
