@@ -83,7 +83,7 @@ public:
         }
 
         const fieldType& field = mesh.lookupObject<fieldType>(name_);
-        atParcel_.set(interpolation<Type>::New(scheme_, field), field);
+        atParcel_.set(interpolation<Type>::New(scheme_, field));
     }
 
     //- Drop the interpolation; check the field out if this holder made it

@@ -36,6 +36,21 @@ Description
 namespace Foam
 {
 
+//- The cell values of the field interp interpolates when it interpolates
+//  by cell (interpolationCell: a parcel's value is its cell's), else null
+template<class Type>
+inline const Field<Type>* cellValuesIfCellInterpolated
+(
+    const interpolation<Type>& interp
+)
+{
+    return
+        isA<interpolationCell<Type>>(interp)
+      ? &interp.psi().primitiveField()
+      : nullptr;
+}
+
+
 template<class Type>
 class gasFieldAtParcel
 {
@@ -49,18 +64,11 @@ class gasFieldAtParcel
 
 public:
 
-    //- Use interp, the interpolation of field
-    void set
-    (
-        autoPtr<interpolation<Type>>&& interp,
-        const GeometricField<Type, fvPatchField, volMesh>& field
-    )
+    //- Use interp, the interpolation of a gas field
+    void set(autoPtr<interpolation<Type>>&& interp)
     {
         interpPtr_ = std::move(interp);
-        cellValues_ =
-            isA<interpolationCell<Type>>(*interpPtr_)
-          ? &field.primitiveField()
-          : nullptr;
+        cellValues_ = cellValuesIfCellInterpolated(*interpPtr_);
     }
 
     //- Drop the interpolation and the cell values

@@ -126,10 +126,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(cloudName, rho, U, mu, g, false),
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
-    parcelForces_(nullptr),
-    fastForces_(true),
-    gasCells_(),
-    disperse_(true)
+    parcelForces_(nullptr)
 {
     if (this->solution().active())
     {
@@ -157,10 +154,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(c, name),
     cloudCopyPtr_(nullptr),
     torqueModel_(c.torqueModel_->clone()),
-    parcelForces_(nullptr),
-    fastForces_(true),
-    gasCells_(),
-    disperse_(true)
+    parcelForces_(nullptr)
 {
     setParcelForces(false);
 }
@@ -177,10 +171,7 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(mesh, name, c),
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
-    parcelForces_(nullptr),
-    fastForces_(true),
-    gasCells_(),
-    disperse_(true)
+    parcelForces_(nullptr)
 {}
 
 

@@ -103,14 +103,14 @@ private:
         //- The fast paths of the parcel step are taken (solution keyword
         //  fastForces, default true): the seed forces called directly and
         //  the gas values of cell-interpolated fields read directly
-        bool fastForces_;
+        bool fastForces_ = true;
 
         //- The gas values of the parcels' cells during the motion
         gasCellValues gasCells_;
 
         //- The dispersion model changes the gas velocity a parcel sees
         //  (not NoDispersion), as of the start of the motion
-        bool disperse_;
+        bool disperse_ = true;
 
 
     // Private Member Functions

@@ -30,8 +30,7 @@ Description
 #ifndef gasCellValues_H
 #define gasCellValues_H
 
-#include "interpolationCell.H"
-#include "volFields.H"
+#include "gasFieldAtParcel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -48,20 +47,6 @@ class gasCellValues
         const scalarField* mu_ = nullptr;
 
 
-    // Private Member Functions
-
-        //- The cell values of the field interp interpolates, null unless
-        //  it interpolates by cell
-        template<class Type>
-        static const Field<Type>* cellValues(const interpolation<Type>& interp)
-        {
-            return
-                isA<interpolationCell<Type>>(interp)
-              ? &interp.psi().primitiveField()
-              : nullptr;
-        }
-
-
 public:
 
     // Member Functions
@@ -71,9 +56,9 @@ public:
         template<class TrackingData>
         void set(const TrackingData& td)
         {
-            rho_ = cellValues(td.rhoInterp());
-            U_ = cellValues(td.UInterp());
-            mu_ = cellValues(td.muInterp());
+            rho_ = cellValuesIfCellInterpolated(td.rhoInterp());
+            U_ = cellValuesIfCellInterpolated(td.UInterp());
+            mu_ = cellValuesIfCellInterpolated(td.muInterp());
 
             if (!rho_ || !U_ || !mu_)
             {

@@ -74,8 +74,7 @@ void Foam::TotalPressureGradientForce<CloudType>::cacheFields(const bool store)
             (
                 this->owner().solution().interpolationSchemes(),
                 *gradpPtr
-            ),
-            *gradpPtr
+            )
         );
     }
     else
