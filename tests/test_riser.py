@@ -194,16 +194,48 @@ def test_template_refuses_close_packing():
         RiserParameters(solid_fraction=0.7)
 
 
-def _cloud_seconds(log: str) -> float:
-    line = next(l for l in log.splitlines() if l.startswith("dsmcParcelFoam: wall time"))
-    return float(line.split("of which cloud")[1].split()[0])
+# The models a case can leave out, as the function names callgrind reports
+# for them (the fast path inlines Magnus's and Saffman's calcCoupled, but
+# their force objects' other members still run for every parcel).
+OPTIONAL_MODELS = {
+    "MagnusLift": "Foam::MagnusLiftForce<",
+    "SaffmanLift": "Foam::SaffmanLiftForce<",
+    "viscousTorque": "Foam::ViscousTorque<",
+    "modifiedNanbu": "Foam::DSMCCollision<",
+}
+
+
+def _cloud_instructions(case) -> tuple[int, set[str]]:
+    """The instructions the cloud's steps execute (callgrind, collecting only
+    inside SpinningCloud::evolve) and the names of the functions they ran.
+
+    Instruction counts, unlike seconds, are the same on a loaded machine."""
+    import re
+    import subprocess
+
+    from dsmcparcel.openfoam import foam_env
+
+    out = case / "callgrind.out"
+    command = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+               "--toggle-collect=Foam::SpinningCloud<*>::evolve()", "dsmcParcelFoam", "-case", str(case)]
+    with (case / "log.callgrind").open("wb") as log:
+        done = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT, env=foam_env(), timeout=900)
+    assert done.returncode == 0, (case / "log.callgrind").read_text()[-3000:]
+    text = out.read_text(errors="replace")
+    total = int(re.search(r"^summary:\s*(\d+)", text, re.M).group(1))
+    names = set(re.findall(r"^c?fn=\(\d+\) (.*)$", text, re.M))
+    return total, names
 
 
 def test_models_left_out_cost_nothing(tmp_path):
-    """Without lift, torque and collisions the cloud step is faster."""
+    """A case that leaves out lift, torque and collisions never runs their
+    code in the cloud's steps, and its steps execute fewer instructions."""
+    import time
+
     from foamlib import FoamFile
 
-    timings = {}
+    started = time.perf_counter()
+    counts, ran = {}, {}
     for name, overrides in {
         "all": {},
         "none": dict(forces=("MorsiAlexanderDrag", "totalPressureGradient", "weight"),
@@ -211,20 +243,23 @@ def test_models_left_out_cost_nothing(tmp_path):
     }.items():
         base = dict(forces=("MorsiAlexanderDrag", "totalPressureGradient", "weight", "MagnusLift", "SaffmanLift"),
                     torque_model="viscousTorque", collision_model="modifiedNanbu",
-                    fluctuation_velocity=0.02, parcels=40000, end_time=0.02, write_interval=0.02,
-                    solid_fraction=0.004)  # 1.6 particles a parcel (a parcel below one is refused)
+                    fluctuation_velocity=0.02, parcels=4000, end_time=0.002, write_interval=0.002,
+                    solid_fraction=0.004)  # 16 particles a parcel
         base.update(overrides)
         case = tmp_path / name
         write_riser_case(case, small_riser(**base))
         with FoamFile(case / "system" / "controlDict") as cd:
             cd["adjustTimeStep"] = False
             cd["deltaT"] = 2e-4
-        result = run_foam(case, "dsmcParcelFoam", timeout=600)
-        timings[name] = _cloud_seconds(result.log)
-        assert ("modifiedNanbu" in result.log) == (name == "all")
-    speedup = timings["all"] / timings["none"]
-    report("models left out", 0.0, timings["none"], with_models=timings["all"], speedup=speedup)
-    assert speedup > 1.2
+        counts[name], names = _cloud_instructions(case)
+        ran[name] = {model for model, prefix in OPTIONAL_MODELS.items()
+                     if any(n.startswith(prefix) for n in names)}
+    ratio = counts["all"] / counts["none"]
+    report("models left out", 0.0, time.perf_counter() - started, instructions_all=counts["all"], instructions_none=counts["none"],
+           ratio=ratio)
+    assert ran["all"] == set(OPTIONAL_MODELS), "a selected model did not run: the name check cannot fail"
+    assert not ran["none"], f"models left out still ran in the cloud's steps: {sorted(ran['none'])}"
+    assert ratio > 1.2
 
 
 def test_clusters_grow_in_the_tutorial(copy_case):
