@@ -16,14 +16,15 @@ from dsmcparcel.openfoam import PROJECT_DIR, FoamRun, run_application
 
 
 def run_foam(case: Path, *args: str, timeout: float = 600, check: bool = True,
-             parallel: int = 0, log: Path | None = None) -> FoamRun:
+             parallel: int = 0, log: Path | None = None, wrapper: tuple[str, ...] | list[str] = ()) -> FoamRun:
     """Run an OpenFOAM application (Debian's or the project's) on ``case``
     (dsmcparcel.openfoam.run_application; the log in ``case/log.<application>``).
 
     ``args[0]`` is the application.  With ``parallel`` > 1 it runs under
     mpirun with -parallel.  A failure fails the test with the log's end.
     """
-    result = run_application(case, *args, ranks=max(parallel, 1), log=log, timeout=timeout, check=False)
+    result = run_application(case, *args, ranks=max(parallel, 1), log=log, timeout=timeout, check=False,
+                             wrapper=wrapper)
     if check and result.returncode != 0:
         raise AssertionError(f"{' '.join(result.command)} failed ({result.returncode}):\n{result.log[-4000:]}")
     return result

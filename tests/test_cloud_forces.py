@@ -27,6 +27,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from conftest import report, run_foam
+from dsmcparcel.callgrind import callgrind_wrapper, read_callgrind
 from dsmcparcel.cloudcase import (
     FORCES_FALL, MU_GAS, RHO_GAS, RHO_PARTICLE, CloudSettings, buoyant_gravity, cloud_wall_time, drag_rate,
     mid_plane, parcel_field, parcel_positions, run_cloud, written_times, write_cloud_case)
@@ -459,7 +460,7 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
     STEPS = 50  # noqa: N806
     box = PeriodicBox(width=0.2, height=0.25, ny=16, nz=20)
     rng = np.random.default_rng(3)
-    n = 20000
+    n = 5000
     positions = mid_plane(n, box, rng.uniform(0, box.width, n), rng.uniform(0, box.height, n))
     U0 = rng.normal(0.0, 0.1, (n, 3))
     omega0 = rng.normal(0.0, 100.0, (n, 3))
@@ -471,22 +472,19 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
         "with": CloudSettings(forces={**FORCES_FALL, "MagnusLift": None, "SaffmanLift": None},
                               torque_model="viscousTorque"),
     }
-    cpu = {name: [] for name in configurations}
-    logs = {}
+    steps, logs = {}, {}
     total = 0.0
-    # interleaved repeats, the fastest of each, in CPU time of the steps
-    # (OpenFOAM's ExecutionTime from the first step's end to the last's):
-    # on the shared machine wall time follows the other jobs, CPU time much less
-    for repeat in range(5):
-        for name, settings in configurations.items():
-            case = tmp_path / f"{name}{repeat}"
-            result = run_cloud(case, box, settings, positions, U0, 61.3e-6, omega=omega0, end_time=STEPS * 1e-3,
-                               delta_t=1e-3, gas_velocity=gas, debug_switches={"objectRegistry": 1})
-            times = [float(x) for x in re.findall(r"^ExecutionTime = (\S+) s", result.log, flags=re.M)]
-            cpu[name].append(times[-1] - times[0])
-            logs[name] = result.log
-            total += result.wall_time
-    t_without, t_with = min(cpu["without"]), min(cpu["with"])
+    # one run each under callgrind, counting the instructions of the cloud's
+    # steps: unlike seconds, they do not follow the shared machine's other jobs
+    for name, settings in configurations.items():
+        case = tmp_path / name
+        result = run_cloud(case, box, settings, positions, U0, 61.3e-6, omega=omega0, end_time=STEPS * 1e-3,
+                           delta_t=1e-3, gas_velocity=gas, debug_switches={"objectRegistry": 1},
+                           wrapper=callgrind_wrapper(case / "callgrind.out"))
+        steps[name] = read_callgrind(case / "callgrind.out")
+        logs[name] = result.log
+        total += result.wall_time
+    ratio = steps["with"].total / steps["without"].total
 
     def registered_in_loop(log: str) -> list[str]:
         """Objects registered during the cloud steps (from the cloud's
@@ -496,14 +494,18 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
         return re.findall(r"objectRegistry::checkIn : \S+ : checking in (\S+)", "".join(steps))
 
     without, with_ = registered_in_loop(logs["without"]), registered_in_loop(logs["with"])
-    report("no lift/torque selected: cloud step cost", t_without / t_with, total, t_without=t_without,
-           t_with=t_with, registered_without=len(without), registered_with=len(with_))
+    report("no lift/torque selected: cloud step cost", 0.0, total, instructions_without=steps["without"].total,
+           instructions_with=steps["with"].total, ratio=ratio, registered_without=len(without),
+           registered_with=len(with_))
     # The positive control: with the lifts and torque the gas curl and
     # gradient are computed and registered once per step...
     assert with_.count("curlUc") == STEPS and with_.count("gradUc") == STEPS
     # ...without them the cloud step registers (allocates) no field at all
     assert without == [], f"fields created without lift/torque: {sorted(set(without))}"
-    assert t_without < 0.95 * t_with, "the cloud step without lift and torque must be faster"
+    # ...and none of their code runs in the cloud's steps
+    for model in ("Foam::MagnusLiftForce<", "Foam::SaffmanLiftForce<", "Foam::ViscousTorque<"):
+        assert steps["with"].ran(model) and not steps["without"].ran(model), model
+    assert ratio > 1.2, "the cloud step without lift and torque must execute fewer instructions"
 
 
 # --------------------------------------------------------------------------

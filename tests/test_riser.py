@@ -7,6 +7,7 @@ import shutil
 import numpy as np
 import pytest
 
+from dsmcparcel.callgrind import callgrind_wrapper, read_callgrind
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
 from conftest import (assert_restart_continues, mixture_weight, momentum_balance, read_lagrangian, read_riser, report,
                       run_foam, run_riser, tree_digest)
@@ -205,28 +206,6 @@ OPTIONAL_MODELS = {
 }
 
 
-def _cloud_instructions(case) -> tuple[int, set[str]]:
-    """The instructions the cloud's steps execute (callgrind, collecting only
-    inside SpinningCloud::evolve) and the names of the functions they ran.
-
-    Instruction counts, unlike seconds, are the same on a loaded machine."""
-    import re
-    import subprocess
-
-    from dsmcparcel.openfoam import foam_env
-
-    out = case / "callgrind.out"
-    command = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
-               "--toggle-collect=Foam::SpinningCloud<*>::evolve()", "dsmcParcelFoam", "-case", str(case)]
-    with (case / "log.callgrind").open("wb") as log:
-        done = subprocess.run(command, stdout=log, stderr=subprocess.STDOUT, env=foam_env(), timeout=900)
-    assert done.returncode == 0, (case / "log.callgrind").read_text()[-3000:]
-    text = out.read_text(errors="replace")
-    total = int(re.search(r"^summary:\s*(\d+)", text, re.M).group(1))
-    names = set(re.findall(r"^c?fn=\(\d+\) (.*)$", text, re.M))
-    return total, names
-
-
 def test_models_left_out_cost_nothing(tmp_path):
     """A case that leaves out lift, torque and collisions never runs their
     code in the cloud's steps, and its steps execute fewer instructions."""
@@ -251,12 +230,13 @@ def test_models_left_out_cost_nothing(tmp_path):
         with FoamFile(case / "system" / "controlDict") as cd:
             cd["adjustTimeStep"] = False
             cd["deltaT"] = 2e-4
-        counts[name], names = _cloud_instructions(case)
-        ran[name] = {model for model, prefix in OPTIONAL_MODELS.items()
-                     if any(n.startswith(prefix) for n in names)}
+        run_foam(case, "dsmcParcelFoam", timeout=900, wrapper=callgrind_wrapper(case / "callgrind.out"))
+        steps = read_callgrind(case / "callgrind.out")
+        counts[name] = steps.total
+        ran[name] = {model for model, prefix in OPTIONAL_MODELS.items() if steps.ran(prefix)}
     ratio = counts["all"] / counts["none"]
-    report("models left out", 0.0, time.perf_counter() - started, instructions_all=counts["all"], instructions_none=counts["none"],
-           ratio=ratio)
+    report("models left out", 0.0, time.perf_counter() - started, instructions_all=counts["all"],
+           instructions_none=counts["none"], ratio=ratio)
     assert ran["all"] == set(OPTIONAL_MODELS), "a selected model did not run: the name check cannot fail"
     assert not ran["none"], f"models left out still ran in the cloud's steps: {sorted(ran['none'])}"
     assert ratio > 1.2

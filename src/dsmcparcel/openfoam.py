@@ -7,6 +7,7 @@ from __future__ import annotations
 import os
 import subprocess
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,20 +32,23 @@ def foam_env() -> dict[str, str]:
     return env
 
 
-def foam_command(case: Path, args: list[str] | tuple[str, ...], ranks: int = 1) -> list[str]:
+def foam_command(case: Path, args: list[str] | tuple[str, ...], ranks: int = 1,
+                 wrapper: Sequence[str] = ()) -> list[str]:
     """The command line of application ``args[0]`` on ``case``; under mpirun
     with -parallel on more than one rank (as root, and on more ranks than
-    cores where a test asks for it)."""
-    command = [args[0], "-case", str(case), *args[1:]]
+    cores where a test asks for it).  ``wrapper`` (a tool such as valgrind
+    with its options) goes before the application."""
+    command = [*wrapper, args[0], "-case", str(case), *args[1:]]
     if ranks > 1:
         command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), *command, "-parallel"]
     return command
 
 
-def foam_process(case: Path, args: list[str] | tuple[str, ...], log: Path, ranks: int = 1) -> subprocess.Popen[bytes]:
+def foam_process(case: Path, args: list[str] | tuple[str, ...], log: Path, ranks: int = 1,
+                 wrapper: Sequence[str] = ()) -> subprocess.Popen[bytes]:
     """Start application ``args[0]`` on ``case`` with its output in ``log``."""
     with log.open("wb") as out:  # the child keeps its own copy of the descriptor
-        return subprocess.Popen(foam_command(case, args, ranks), stdout=out, stderr=subprocess.STDOUT,
+        return subprocess.Popen(foam_command(case, args, ranks, wrapper), stdout=out, stderr=subprocess.STDOUT,
                                 env=foam_env())
 
 
@@ -61,21 +65,21 @@ class FoamRun:
 
 
 def run_application(case: Path, *args: str, ranks: int = 1, log: Path | None = None,
-                    timeout: float | None = None, check: bool = True) -> FoamRun:
+                    timeout: float | None = None, check: bool = True, wrapper: Sequence[str] = ()) -> FoamRun:
     """Run application ``args[0]`` on ``case`` to its end, its output in ``log``
     (``case/log.<application>`` by default); with ``check`` a non-zero exit
     raises FoamError with the log's last lines."""
     case = Path(case)
     log = log if log is not None else case / f"log.{Path(args[0]).name}"
     start = time.perf_counter()
-    process = foam_process(case, args, log, ranks)
+    process = foam_process(case, args, log, ranks, wrapper)
     try:
         process.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
         process.kill()
         process.wait()
         raise
-    run = FoamRun(foam_command(case, args, ranks), process.returncode, log.read_text(errors="replace"),
+    run = FoamRun(foam_command(case, args, ranks, wrapper), process.returncode, log.read_text(errors="replace"),
                   time.perf_counter() - start)
     if check and run.returncode != 0:
         raise FoamError(f"{' '.join(run.command)} failed ({run.returncode}), see {log}:\n{run.log[-4000:]}")
