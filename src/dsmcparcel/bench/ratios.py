@@ -65,7 +65,9 @@ def ratios_of(results: dict[str, dict[str, Any]], repeat: int) -> dict[str, Any]
     if repeat > 1:
         def per_round(num, den):
             return [x / y for x, y in zip(results[den]["repeats_per_step_s"], results[num]["repeats_per_step_s"])]
-        for key, num, den in (("two_ranks_vs_serial", "parallel", "same"),
+        for key, num, den in (("same_physics_vs_mppic", "same", "mppic"),
+                              ("all_physics_vs_mppic", "all", "mppic"),
+                              ("two_ranks_vs_serial", "parallel", "same"),
                               ("two_halves_vs_serial", "halves", "same"),
                               ("mppic_two_ranks_vs_serial", "mppic_parallel", "mppic")):
             if key in ratios:
