@@ -54,6 +54,14 @@ def test_ratios_are_the_quotients_of_the_runs(record):
     halves = runs["halves"]
     assert halves["wall_per_step_s"] == max(halves["halves_per_step_s"])
     assert len(ratios["two_ranks_vs_serial_per_round"]) == 2
+    # the 2-rank ratio split into the cloud and the rest of the step
+    par, same = runs["parallel"], runs["same"]
+    assert ratios["two_ranks_cloud_vs_serial"] == pytest.approx(
+        same["cloud_wall_per_step_s"] / par["cloud_wall_per_step_s"], rel=1e-12)
+    assert ratios["two_ranks_gas_vs_serial"] == pytest.approx(
+        (same["wall_per_step_s"] - same["cloud_wall_per_step_s"])
+        / (par["wall_per_step_s"] - par["cloud_wall_per_step_s"]), rel=1e-12)
+    assert "two_halves_gas_vs_serial" in ratios
     # round by round: each round's runs against each other
     assert ratios["same_physics_vs_mppic_per_round"] == pytest.approx(
         [m / s for m, s in zip(runs["mppic"]["repeats_per_step_s"], runs["same"]["repeats_per_step_s"])], rel=1e-12)

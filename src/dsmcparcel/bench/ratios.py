@@ -1,6 +1,7 @@
 """The benchmark's figures from its runs: each run's median repeat, and the
-ratios against MPPICFoam, of 2 ranks against 1 and against the machine's
-ceiling (two independent halves), per round where the runs were repeated."""
+ratios against MPPICFoam, of 2 ranks against 1 (whole step, cloud, gas and
+the rest) and against the machine's ceiling (two independent halves), per
+round where the runs were repeated."""
 
 from __future__ import annotations
 
@@ -48,6 +49,15 @@ def ratios_of(results: dict[str, dict[str, Any]], repeat: int) -> dict[str, Any]
         ratios["two_ranks_vs_serial"] = (a.get("wall_parcel_steps_per_s", a["parcel_steps_per_s"])
                                          / b.get("wall_parcel_steps_per_s", b["parcel_steps_per_s"]))
         ratios["two_ranks_vs_serial_cpu"] = pss("parallel") / pss("same")
+    # the 2-rank ratio split into the cloud (cloud.evolve) and the gas and
+    # the rest of the step, both by wall clock: which part loses
+    for key, name in (("two_ranks", "parallel"), ("two_halves", "halves")):
+        if name in results and "same" in results and "cloud_wall_per_step_s" in results[name] \
+                and "cloud_wall_per_step_s" in results["same"]:
+            a, b = results[name], results["same"]
+            ratios[key + "_cloud_vs_serial"] = b["cloud_wall_per_step_s"] / a["cloud_wall_per_step_s"]
+            ratios[key + "_gas_vs_serial"] = ((b["wall_per_step_s"] - b["cloud_wall_per_step_s"])
+                                              / (a["wall_per_step_s"] - a["cloud_wall_per_step_s"]))
     if "mppic_parallel" in results and "mppic" in results:
         # MPPICFoam prints no wall clock per step: both from ExecutionTime
         # (the master's CPU time, busy waiting included)
