@@ -472,7 +472,7 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
         "with": CloudSettings(forces={**FORCES_FALL, "MagnusLift": None, "SaffmanLift": None},
                               torque_model="viscousTorque"),
     }
-    steps, logs = {}, {}
+    counts, logs = {}, {}
     total = 0.0
     # one run each under callgrind, counting the instructions of the cloud's
     # steps: unlike seconds, they do not follow the shared machine's other jobs
@@ -481,10 +481,10 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
         result = run_cloud(case, box, settings, positions, U0, 61.3e-6, omega=omega0, end_time=STEPS * 1e-3,
                            delta_t=1e-3, gas_velocity=gas, debug_switches={"objectRegistry": 1},
                            wrapper=callgrind_wrapper(case / "callgrind.out"))
-        steps[name] = read_callgrind(case / "callgrind.out")
+        counts[name] = read_callgrind(case / "callgrind.out")
         logs[name] = result.log
         total += result.wall_time
-    ratio = steps["with"].total / steps["without"].total
+    ratio = counts["with"].total / counts["without"].total
 
     def registered_in_loop(log: str) -> list[str]:
         """Objects registered during the cloud steps (from the cloud's
@@ -494,8 +494,8 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
         return re.findall(r"objectRegistry::checkIn : \S+ : checking in (\S+)", "".join(steps))
 
     without, with_ = registered_in_loop(logs["without"]), registered_in_loop(logs["with"])
-    report("no lift/torque selected: cloud step cost", 0.0, total, instructions_without=steps["without"].total,
-           instructions_with=steps["with"].total, ratio=ratio, registered_without=len(without),
+    report("no lift/torque selected: cloud step cost", 0.0, total, instructions_without=counts["without"].total,
+           instructions_with=counts["with"].total, ratio=ratio, registered_without=len(without),
            registered_with=len(with_))
     # The positive control: with the lifts and torque the gas curl and
     # gradient are computed and registered once per step...
@@ -504,7 +504,7 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
     assert without == [], f"fields created without lift/torque: {sorted(set(without))}"
     # ...and none of their code runs in the cloud's steps
     for model in ("Foam::MagnusLiftForce<", "Foam::SaffmanLiftForce<", "Foam::ViscousTorque<"):
-        assert steps["with"].ran(model) and not steps["without"].ran(model), model
+        assert counts["with"].ran(model) and not counts["without"].ran(model), model
     assert ratio > 1.2, "the cloud step without lift and torque must execute fewer instructions"
 
 
