@@ -480,7 +480,7 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
         case = tmp_path / name
         result = run_cloud(case, box, settings, positions, U0, 61.3e-6, omega=omega0, end_time=STEPS * 1e-3,
                            delta_t=1e-3, gas_velocity=gas, debug_switches={"objectRegistry": 1},
-                           wrapper=callgrind_wrapper(case / "callgrind.out"))
+                           wrapper=callgrind_wrapper(case / "callgrind.out"), timeout=1800)
         counts[name] = read_callgrind(case / "callgrind.out")
         logs[name] = result.log
         total += result.wall_time
@@ -503,8 +503,8 @@ def test_unselected_lift_and_torque_cost_nothing(tmp_path):
     # ...without them the cloud step registers (allocates) no field at all
     assert without == [], f"fields created without lift/torque: {sorted(set(without))}"
     # ...and none of their code runs in the cloud's steps
-    for model in ("Foam::MagnusLiftForce<", "Foam::SaffmanLiftForce<", "Foam::ViscousTorque<"):
-        assert counts["with"].ran(model) and not counts["without"].ran(model), model
+    assert counts["with"].models_run() == {"MagnusLift", "SaffmanLift", "viscousTorque"}
+    assert not counts["without"].models_run()
     assert ratio > 1.2, "the cloud step without lift and torque must execute fewer instructions"
 
 

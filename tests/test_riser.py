@@ -7,7 +7,7 @@ import shutil
 import numpy as np
 import pytest
 
-from dsmcparcel.callgrind import callgrind_wrapper, read_callgrind
+from dsmcparcel.callgrind import OPTIONAL_MODELS, callgrind_wrapper, read_callgrind
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
 from conftest import (assert_restart_continues, mixture_weight, momentum_balance, read_lagrangian, read_riser, report,
                       run_foam, run_riser, tree_digest)
@@ -195,26 +195,13 @@ def test_template_refuses_close_packing():
         RiserParameters(solid_fraction=0.7)
 
 
-# The models a case can leave out, as the function names callgrind reports
-# for them (the fast path inlines Magnus's and Saffman's calcCoupled, but
-# their force objects' other members still run for every parcel).
-OPTIONAL_MODELS = {
-    "MagnusLift": "Foam::MagnusLiftForce<",
-    "SaffmanLift": "Foam::SaffmanLiftForce<",
-    "viscousTorque": "Foam::ViscousTorque<",
-    "modifiedNanbu": "Foam::DSMCCollision<",
-}
-
-
 def test_models_left_out_cost_nothing(tmp_path):
     """A case that leaves out lift, torque and collisions never runs their
     code in the cloud's steps, and its steps execute fewer instructions."""
-    import time
-
     from foamlib import FoamFile
 
-    started = time.perf_counter()
     counts, ran = {}, {}
+    wall = 0.0
     for name, overrides in {
         "all": {},
         "none": dict(forces=("MorsiAlexanderDrag", "totalPressureGradient", "weight"),
@@ -230,12 +217,13 @@ def test_models_left_out_cost_nothing(tmp_path):
         with FoamFile(case / "system" / "controlDict") as cd:
             cd["adjustTimeStep"] = False
             cd["deltaT"] = 2e-4
-        run_foam(case, "dsmcParcelFoam", timeout=900, wrapper=callgrind_wrapper(case / "callgrind.out"))
+        wall += run_foam(case, "dsmcParcelFoam", timeout=900,
+                         wrapper=callgrind_wrapper(case / "callgrind.out")).wall_time
         steps = read_callgrind(case / "callgrind.out")
         counts[name] = steps.total
-        ran[name] = {model for model, prefix in OPTIONAL_MODELS.items() if steps.ran(prefix)}
+        ran[name] = steps.models_run()
     ratio = counts["all"] / counts["none"]
-    report("models left out", 0.0, time.perf_counter() - started, instructions_all=counts["all"],
+    report("models left out", 0.0, wall, instructions_all=counts["all"],
            instructions_none=counts["none"], ratio=ratio)
     assert ran["all"] == set(OPTIONAL_MODELS), "a selected model did not run: the name check cannot fail"
     assert not ran["none"], f"models left out still ran in the cloud's steps: {sorted(ran['none'])}"

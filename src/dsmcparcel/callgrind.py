@@ -11,11 +11,22 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["CLOUD_STEPS", "InstructionCount", "callgrind_wrapper", "read_callgrind"]
+__all__ = ["CLOUD_STEPS", "OPTIONAL_MODELS", "InstructionCount", "callgrind_wrapper", "read_callgrind"]
 
 # Collect only inside the cloud's evolve (one call per time step), so the
 # start-up, the gas solution and the writes are left out.
 CLOUD_STEPS = "Foam::SpinningCloud<*>::evolve()"
+
+#: The models a case can leave out (their dictionary names) and the prefix
+#: of the functions callgrind reports for them.  The fast path inlines
+#: Magnus's and Saffman's calcCoupled, but their force objects' other
+#: members still run for every parcel.
+OPTIONAL_MODELS = {
+    "MagnusLift": "Foam::MagnusLiftForce<",
+    "SaffmanLift": "Foam::SaffmanLiftForce<",
+    "viscousTorque": "Foam::ViscousTorque<",
+    "modifiedNanbu": "Foam::DSMCCollision<",
+}
 
 
 @dataclass(frozen=True)
@@ -26,6 +37,10 @@ class InstructionCount:
     def ran(self, prefix: str) -> bool:
         """Whether any function whose (demangled) name starts with ``prefix`` ran."""
         return any(name.startswith(prefix) for name in self.functions)
+
+    def models_run(self) -> set[str]:
+        """The optional models (OPTIONAL_MODELS) whose code ran."""
+        return {model for model, prefix in OPTIONAL_MODELS.items() if self.ran(prefix)}
 
 
 def callgrind_wrapper(output: Path, collect: str = CLOUD_STEPS) -> list[str]:

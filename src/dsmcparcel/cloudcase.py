@@ -214,7 +214,7 @@ def run_cloud(case: Path, box: PeriodicBox, settings: CloudSettings, positions: 
               *, omega: ArrayLike | None = None, end_time: float, delta_t: float,
               write_interval: float | None = None, gas_velocity: ArrayLike = (0.0, 0.0, 0.0),
               debug_switches: Mapping[str, Any] | None = None, check: bool = True,
-              wrapper: Sequence[str] = ()) -> FoamRun:
+              wrapper: Sequence[str] = (), timeout: float = 300) -> FoamRun:
     """Write a dsmcCloudFoam case with these parcels (one particle each) and
     run it (under ``wrapper``, such as callgrind, if given)."""
     write_cloud_case(case, box, settings, end_time=end_time, delta_t=delta_t,
@@ -224,8 +224,7 @@ def run_cloud(case: Path, box: PeriodicBox, settings: CloudSettings, positions: 
             control["DebugSwitches"] = dict(debug_switches)
     points = np.asarray(positions, dtype=float).reshape(-1, 3)
     write_cloud(case, "0", points, box.cell_of(points[:, 1], points[:, 2]), U, d, RHO_PARTICLE, 1.0, omega=omega)
-    return run_application(case, "dsmcCloudFoam", timeout=300 if not wrapper else 1800, check=check,
-                           wrapper=wrapper)
+    return run_application(case, "dsmcCloudFoam", timeout=timeout, check=check, wrapper=wrapper)
 
 
 def written_times(case: Path) -> list[str]:
