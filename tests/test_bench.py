@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+import statistics
 import subprocess
 import sys
 
@@ -66,6 +67,30 @@ def test_ratios_are_the_quotients_of_the_runs(record):
     assert ratios["same_physics_vs_mppic_per_round"] == pytest.approx(
         [m / s for m, s in zip(runs["mppic"]["repeats_per_step_s"], runs["same"]["repeats_per_step_s"])], rel=1e-12)
     assert "two_halves_vs_serial" in out and "mppic_two_ranks_vs_serial" in out
+
+
+def test_typical_step_is_the_median_step_of_the_log(record):
+    """The 2-rank ratio by the typical step: each run's median step, from
+    the WallClock lines of its log, the median over the repeats."""
+    data, _, work = record
+    runs, ratios = data["runs"], data["ratios"]
+    warmup, steps = runs["same"]["warmup_steps"], runs["same"]["steps_measured"]
+
+    def median_step(log):
+        wall = [float(x) for x in re.findall(r"^WallClock = (\S+) s", log.read_text(), re.M)]
+        steps_s = sorted(b - a for a, b in zip(wall[warmup - 1:warmup + steps - 1], wall[warmup:warmup + steps]))
+        return (steps_s[steps // 2 - 1] + steps_s[steps // 2]) / 2  # steps is even
+
+    # the logs are the last repeat's; the pair's typical step is its slower half's
+    assert runs["same"]["repeats_wall_step_median_s"][-1] == pytest.approx(
+        median_step(work / "same" / "log.dsmcParcelFoam"), rel=1e-12)
+    assert runs["halves"]["repeats_wall_step_median_s"][-1] == pytest.approx(
+        max(median_step(work / "halves" / h / "log.dsmcParcelFoam") for h in "ab"), rel=1e-12)
+    for key, name in (("two_ranks", "parallel"), ("two_halves", "halves")):
+        assert ratios[key + "_vs_serial_typical_step"] == pytest.approx(
+            statistics.median(runs["same"]["repeats_wall_step_median_s"])
+            / statistics.median(runs[name]["repeats_wall_step_median_s"]),
+            rel=1e-12)
 
 
 def test_halves_are_one_ranks_share(record):

@@ -33,7 +33,9 @@ Per-step figures come from the ExecutionTime lines of the logs (CPU time of
 the master, robust on a shared machine; MPPICFoam prints nothing finer) and,
 for dsmcParcelFoam, from its per-step WallClock lines (wall clock of the run
 and of cloud.evolve()); the 2-rank ratio uses wall clock, since a rank's CPU
-time includes MPI's busy waiting.  The cloud/gas split is OpenFOAM's own
+time includes MPI's busy waiting, and is also given by the runs' typical
+(median) step, which a spell of another process on the machine, stalling
+the decomposed run at its next exchange, does not lengthen.  The cloud/gas split is OpenFOAM's own
 profiling (``cloud::solve`` over the time loop, all steps) for both solvers
 and, for dsmcParcelFoam, also the exact wall clock of cloud.evolve();
 start-up (reading and locating the parcels, building the case) is reported
@@ -190,6 +192,11 @@ def _print_summary(args: argparse.Namespace, record: dict[str, Any], out: Path) 
         if "repeats_per_step_s" in r:
             print(f"{name + ' repeats':16s} " + " ".join(f"{t:.4f}" for t in r["repeats_per_step_s"])
                   + " s/step (median above)")
+    for name, r in results.items():
+        if "wall_step_median_s" in r:
+            print(f"{name + ' typical':16s} "
+                  + " ".join(f"{t:.4f}" for t in r.get("repeats_wall_step_median_s", [r["wall_step_median_s"]]))
+                  + " s/step (the median step of each repeat, wall clock)")
     if "halves" in results:
         print(f"{'halves each':16s} " + " ".join(f"{t:.4f}" for t in results["halves"]["halves_per_step_s"])
               + " s/step (the slower one above)")

@@ -1,10 +1,12 @@
 """The benchmark's figures from its runs: each run's median repeat, and the
 ratios against MPPICFoam, of 2 ranks against 1 (whole step, cloud, gas and
 the rest) and against the machine's ceiling (two independent halves), per
-round where the runs were repeated."""
+round where the runs were repeated, and the 2-rank ratios also by the
+runs' typical (median) step."""
 
 from __future__ import annotations
 
+import statistics
 from typing import Any
 
 __all__ = ["TARGETS", "medians", "ratios_of"]
@@ -24,6 +26,8 @@ def medians(repeats: dict[str, list[dict[str, Any]]]) -> dict[str, dict[str, Any
         results[name] = dict(ordered[len(ordered) // 2])
         if len(rs) > 1:
             results[name]["repeats_per_step_s"] = [r[key] for r in rs]
+            if "wall_step_median_s" in rs[0]:
+                results[name]["repeats_wall_step_median_s"] = [r["wall_step_median_s"] for r in rs]
     return results
 
 
@@ -58,6 +62,16 @@ def ratios_of(results: dict[str, dict[str, Any]], repeat: int) -> dict[str, Any]
             ratios[key + "_cloud_vs_serial"] = b["cloud_wall_per_step_s"] / a["cloud_wall_per_step_s"]
             ratios[key + "_gas_vs_serial"] = ((b["wall_per_step_s"] - b["cloud_wall_per_step_s"])
                                               / (a["wall_per_step_s"] - a["cloud_wall_per_step_s"]))
+    # the same by the typical (median) step of each run, the median over
+    # the repeats: what the code gives when nothing else on the machine
+    # interrupts either run
+    def typical(name):
+        r = results[name]
+        return statistics.median(r.get("repeats_wall_step_median_s", [r["wall_step_median_s"]]))
+    for key, name in (("two_ranks", "parallel"), ("two_halves", "halves")):
+        if name in results and "same" in results and "wall_step_median_s" in results[name] \
+                and "wall_step_median_s" in results["same"]:
+            ratios[key + "_vs_serial_typical_step"] = typical("same") / typical(name)
     if "mppic_parallel" in results and "mppic" in results:
         # MPPICFoam prints no wall clock per step: both from ExecutionTime
         # (the master's CPU time, busy waiting included)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+import statistics
 import subprocess
 import time
 from pathlib import Path
@@ -80,6 +81,8 @@ def run_pair(run: Run, warmup: int, steps: int) -> dict:
     if "wall_per_step_s" in slower:
         slower["wall_parcel_steps_per_s"] = run.parcels / slower["wall_per_step_s"]
     slower["halves_per_step_s"] = [r[key] for r in halves]
+    if "wall_step_median_s" in slower:
+        slower["wall_step_median_s"] = max(r["wall_step_median_s"] for r in halves)
     slower["peak_rss_mib_per_rank"] = [r["peak_rss_mib"] for r in halves]
     return slower
 
@@ -103,6 +106,10 @@ def parse_run(run: Run, case: Path, ranks: int, parcels: int, log: Path, wall: f
         c = [float(b) for _, b in walls]
         wall_step = (w[warmup + steps - 1] - w[warmup - 1]) / steps
         cloud_wall_step = (c[warmup + steps - 1] - c[warmup - 1]) / steps
+        # the typical step: a spell of another process on the machine
+        # lengthens a few steps, which the mean carries and the median not
+        wall_step_median = statistics.median(
+            b - a for a, b in zip(w[warmup - 1:warmup + steps - 1], w[warmup:warmup + steps]))
     first = times[0]
     rss = []
     for rank in range(ranks):
@@ -149,6 +156,7 @@ def parse_run(run: Run, case: Path, ranks: int, parcels: int, log: Path, wall: f
         result["wall_parcel_steps_per_s"] = parcels / wall_step
         result["cloud_wall_per_step_s"] = cloud_wall_step
         result["cloud_wall_share"] = cloud_wall_step / wall_step
+        result["wall_step_median_s"] = wall_step_median
     return result
 
 
