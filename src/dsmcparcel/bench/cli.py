@@ -43,9 +43,9 @@ separately.  Peak memory is /usr/bin/time's maximum resident set size (per
 rank for the 2-rank run).  A JSON record goes to bench/results/.
 
     bench/riser --quick                 # about 2 minutes
-    bench/riser                         # the seed's size, about 10 minutes
+    bench/riser                         # the seed's size, about 4 minutes
     bench/riser --quick --runs same,mppic
-    bench/riser --repeat 3              # each run 3 times round-robin, medians
+    bench/riser --repeat 5              # each run 5 times round-robin, medians (14 minutes)
     bench/riser --quick --runs same --profile same   # where the time goes (perf)
     bench/riser --runs same,parallel,halves --repeat 5   # the 2-rank ratio and its ceiling
 """
@@ -82,7 +82,7 @@ def parser() -> argparse.ArgumentParser:
     parser.add_argument("--nz", type=int)
     parser.add_argument("--parcels", type=int)
     parser.add_argument("--warmup", type=int, default=5, help="steps left out at the start (default 5)")
-    parser.add_argument("--steps", type=int, help="measured steps (default 20, --quick 40)")
+    parser.add_argument("--steps", type=int, help="measured steps (default 50, --quick 40)")
     parser.add_argument("--runs", default=",".join(RUNS), help="comma-separated subset of " + ",".join(RUNS))
     parser.add_argument("--work", type=Path, help="folder for the cases (default bench/results/cases-<time>)")
     parser.add_argument("--keep", action="store_true", help="keep the cases")
@@ -218,7 +218,9 @@ def main(argv: list[str] | None = None) -> int:
     args.ny = args.ny or (40 if args.quick else 80)
     args.nz = args.nz or (40 if args.quick else 80)
     args.parcels = args.parcels or (64_000 if args.quick else 640_000)
-    args.steps = args.steps or (40 if args.quick else 20)
+    # 50 steps: about 4 s of the decomposed run (1.5 s at 20), so that a
+    # slow spell of the machine of a second weighs less in its mean
+    args.steps = args.steps or (40 if args.quick else 50)
     if args.profile and not shutil.which("perf"):
         cli.error("--profile needs perf (Debian package linux-perf: apt-get install linux-perf)")
     runs = [r for r in args.runs.split(",") if r]
