@@ -280,6 +280,37 @@ def test_global_momentum_balance(tmp_path):
     assert residual.max() < 1e-4
 
 
+def test_only_correctors_that_may_end_the_step_solve_to_pFinal(tmp_path):
+    """The driving gradient's extra correctors (beyond nCorrectors, until its
+    last two corrections are below drivingGradientTolerance): the pressure
+    solve of a corrector that may end the step takes pFinal, one that is
+    certainly followed by another takes p.  Here p is PCG and pFinal GAMG,
+    so the log names the solver of each solve."""
+    import re
+
+    from foamlib import FoamFile
+
+    params = small_riser(solid_fraction=0.004, fluctuation_velocity=0.05, end_time=0.01, write_interval=0.01)
+    write_riser_case(tmp_path, params)
+    with FoamFile(tmp_path / "system" / "fvSolution") as fv:
+        fv["solvers"]["p"] = {"solver": "PCG", "preconditioner": "DIC", "tolerance": 1e-9, "relTol": 0.01}
+        fv["solvers"]["pFinal"] = {"solver": "GAMG", "smoother": "DIC", "tolerance": 1e-7, "relTol": 0}
+        n_correctors = fv["PIMPLE"]["nCorrectors"]
+    result = run_foam(tmp_path, "dsmcParcelFoam", timeout=600)
+    steps = re.split(r"^Time = ", result.log, flags=re.M)[1:]
+    solves = [re.findall(r"^(\w+):  Solving for p,", step, re.M) for step in steps]
+    assert len(solves) > 10 and all(len(s) >= n_correctors for s in solves)
+    # the step's last solve is tight, the correctors before the nCorrectors-th not
+    wrong = [s for s in solves if s[-1] != "GAMG" or set(s[:n_correctors - 1]) != {"DICPCG"}]
+    report("steps whose last pressure solve is not pFinal's", len(wrong), result.wall_time, steps=len(solves),
+           extra_correctors_per_step=sum(len(s) - n_correctors for s in solves) / len(solves))
+    assert not wrong, wrong[:3]
+    # the rule is exercised: steps whose nCorrectors-th corrector was certainly
+    # followed by another (the driving gradient still settling)
+    followed = [s for s in solves if s[n_correctors - 1] == "DICPCG"]
+    assert followed and all(len(s) > n_correctors for s in followed)
+
+
 def test_cloud_substeps_do_not_change_the_riser(tmp_path):
     """The template's cloud maxCo of 1 (one parcel sub-step per step unless
     a face is crossed) against OpenFOAM's usual 0.3: the same mixture weight

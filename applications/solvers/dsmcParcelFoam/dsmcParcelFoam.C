@@ -85,6 +85,24 @@ int main(int argc, char *argv[])
     scalar drivingCorrection = GREAT;
     scalar previousDrivingCorrection = GREAT;
     label extraCorrectors = 0;          // beyond nCorrectors, over the run
+
+    // Whether the driving gradient's test will ask for a corrector after
+    // the next one whatever that one gives: the test takes the last two
+    // corrections, and the one before the next is already above the
+    // tolerance (extraLeft: the further correctors still allowed then)
+    const auto anotherCorrectorFollows = [&](const label extraLeft)
+    {
+        return
+            drivingGradientTolerance > 0
+         && extraLeft > 0
+         && drivingCorrection > drivingGradientTolerance*weightGradient;
+    };
+
+    // The pressure solve of a corrector that may be the step's last takes
+    // fvSolution's pFinal, the others p (pEqn.H).  pimpleControl alone
+    // would give pFinal to the nCorrectors-th corrector even when further
+    // correctors certainly follow, and p to those that end the step.
+    bool finalCorrector = false;
     autoPtr<OFstream> riserFile;
     clockTime wallClock;
     scalar cloudTime = 0;
@@ -138,6 +156,9 @@ int main(int argc, char *argv[])
 
                 while (pimple.correct())
                 {
+                    finalCorrector =
+                        pimple.corrPISO() == pimple.nCorrPISO()
+                     && !anotherCorrectorFollows(maxExtraCorrectors);
                     #include "pEqn.H"
                 }
 
@@ -153,6 +174,8 @@ int main(int argc, char *argv[])
                     ++extra
                 )
                 {
+                    finalCorrector =
+                        !anotherCorrectorFollows(maxExtraCorrectors - extra - 1);
                     #include "pEqn.H"
                     ++extraCorrectors;
                 }

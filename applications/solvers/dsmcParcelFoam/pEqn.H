@@ -45,7 +45,15 @@ License
 
         pEqn.setReference(pRefCell, pRefValue);
 
-        pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
+        // pFinal only where this corrector may end the step (finalCorrector,
+        // dsmcParcelFoam.C)
+        pEqn.solve
+        (
+            mesh.solver
+            (
+                p.select(finalCorrector && pimple.finalNonOrthogonalIter())
+            )
+        );
 
         if (pimple.finalNonOrthogonalIter())
         {
