@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import shutil
 
 import numpy as np
@@ -286,8 +287,6 @@ def test_only_correctors_that_may_end_the_step_solve_to_pFinal(tmp_path):
     solve of a corrector that may end the step takes pFinal, one that is
     certainly followed by another takes p.  Here p is PCG and pFinal GAMG,
     so the log names the solver of each solve."""
-    import re
-
     from foamlib import FoamFile
 
     params = small_riser(solid_fraction=0.004, fluctuation_velocity=0.05, end_time=0.01, write_interval=0.01)

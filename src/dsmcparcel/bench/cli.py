@@ -193,9 +193,8 @@ def _print_summary(args: argparse.Namespace, record: dict[str, Any], out: Path) 
             print(f"{name + ' repeats':16s} " + " ".join(f"{t:.4f}" for t in r["repeats_per_step_s"])
                   + " s/step (median above)")
     for name, r in results.items():
-        if "wall_step_median_s" in r:
-            print(f"{name + ' typical':16s} "
-                  + " ".join(f"{t:.4f}" for t in r.get("repeats_wall_step_median_s", [r["wall_step_median_s"]]))
+        if "repeats_wall_step_median_s" in r:
+            print(f"{name + ' typical':16s} " + " ".join(f"{t:.4f}" for t in r["repeats_wall_step_median_s"])
                   + " s/step (the median step of each repeat, wall clock)")
     if "halves" in results:
         print(f"{'halves each':16s} " + " ".join(f"{t:.4f}" for t in results["halves"]["halves_per_step_s"])

@@ -26,8 +26,8 @@ def medians(repeats: dict[str, list[dict[str, Any]]]) -> dict[str, dict[str, Any
         results[name] = dict(ordered[len(ordered) // 2])
         if len(rs) > 1:
             results[name]["repeats_per_step_s"] = [r[key] for r in rs]
-            if "wall_step_median_s" in rs[0]:
-                results[name]["repeats_wall_step_median_s"] = [r["wall_step_median_s"] for r in rs]
+        if "wall_step_median_s" in rs[0]:
+            results[name]["repeats_wall_step_median_s"] = [r["wall_step_median_s"] for r in rs]
     return results
 
 
@@ -54,7 +54,9 @@ def ratios_of(results: dict[str, dict[str, Any]], repeat: int) -> dict[str, Any]
                                          / b.get("wall_parcel_steps_per_s", b["parcel_steps_per_s"]))
         ratios["two_ranks_vs_serial_cpu"] = pss("parallel") / pss("same")
     # the 2-rank ratio split into the cloud (cloud.evolve) and the gas and
-    # the rest of the step, both by wall clock: which part loses
+    # the rest of the step, both by wall clock: which part loses; and by the
+    # typical (median) step of each run, the median over the repeats: what
+    # the code gives when nothing else on the machine interrupts either run
     for key, name in (("two_ranks", "parallel"), ("two_halves", "halves")):
         if name in results and "same" in results and "cloud_wall_per_step_s" in results[name] \
                 and "cloud_wall_per_step_s" in results["same"]:
@@ -62,16 +64,8 @@ def ratios_of(results: dict[str, dict[str, Any]], repeat: int) -> dict[str, Any]
             ratios[key + "_cloud_vs_serial"] = b["cloud_wall_per_step_s"] / a["cloud_wall_per_step_s"]
             ratios[key + "_gas_vs_serial"] = ((b["wall_per_step_s"] - b["cloud_wall_per_step_s"])
                                               / (a["wall_per_step_s"] - a["cloud_wall_per_step_s"]))
-    # the same by the typical (median) step of each run, the median over
-    # the repeats: what the code gives when nothing else on the machine
-    # interrupts either run
-    def typical(name):
-        r = results[name]
-        return statistics.median(r.get("repeats_wall_step_median_s", [r["wall_step_median_s"]]))
-    for key, name in (("two_ranks", "parallel"), ("two_halves", "halves")):
-        if name in results and "same" in results and "wall_step_median_s" in results[name] \
-                and "wall_step_median_s" in results["same"]:
-            ratios[key + "_vs_serial_typical_step"] = typical("same") / typical(name)
+            ratios[key + "_vs_serial_typical_step"] = (statistics.median(b["repeats_wall_step_median_s"])
+                                                       / statistics.median(a["repeats_wall_step_median_s"]))
     if "mppic_parallel" in results and "mppic" in results:
         # MPPICFoam prints no wall clock per step: both from ExecutionTime
         # (the master's CPU time, busy waiting included)
