@@ -11,7 +11,7 @@ import subprocess
 import time
 from pathlib import Path
 
-from ..openfoam import foam_env
+from ..openfoam import foam_command, foam_env
 
 __all__ = ["Run", "profile_entries", "profile_run", "run_solver"]
 
@@ -29,14 +29,13 @@ class Run:
 
 
 def _command(run: Run, case: Path, core: int | None = None) -> list[str]:
-    command = [run.solver, "-case", str(case)]
+    """openfoam.foam_command under /usr/bin/time (one per rank, for the
+    per-rank peak memory), pinned to ``core`` if given."""
     if run.ranks > 1 and not run.pair:
-        # one /usr/bin/time per rank for the per-rank peak memory
-        inner = " ".join(command + ["-parallel"])
-        return ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(run.ranks), "sh", "-c",
-                f"exec /usr/bin/time -v -o {case}/time.$OMPI_COMM_WORLD_RANK {inner}"]
-    command = ["/usr/bin/time", "-v", "-o", str(case / "time.0")] + command
-    return command if core is None else ["taskset", "-c", str(core)] + command
+        timed = ["sh", "-c", f'exec /usr/bin/time -v -o {case}/time.$OMPI_COMM_WORLD_RANK "$0" "$@"']
+        return foam_command(case, [run.solver], run.ranks, timed)
+    timed = ["/usr/bin/time", "-v", "-o", str(case / "time.0")]
+    return foam_command(case, [run.solver], 1, timed if core is None else ["taskset", "-c", str(core), *timed])
 
 
 def run_solver(run: Run, warmup: int, steps: int) -> dict:
@@ -164,7 +163,7 @@ def profile_run(run: Run, out: Path) -> str:
     """Run the case once more under perf (sampling, 999 Hz) and return the
     flat profile (functions above 1 % of the samples, templates shortened)."""
     data = run.case / "perf.data"
-    command = ["perf", "record", "-F", "999", "-o", str(data), "--", run.solver, "-case", str(run.case)]
+    command = foam_command(run.case, [run.solver], wrapper=["perf", "record", "-F", "999", "-o", str(data), "--"])
     with (run.case / "log.perf").open("w") as log:
         subprocess.run(command, stdout=log, stderr=subprocess.STDOUT, env=foam_env(), check=True)
     report = subprocess.run(["perf", "report", "-i", str(data), "--no-children", "--percent-limit", "1",
