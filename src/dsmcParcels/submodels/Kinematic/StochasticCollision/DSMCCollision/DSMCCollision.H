@@ -149,12 +149,6 @@ protected:
         //- Warned about sub-cycling
         bool warnedSubCycle_;
 
-        //- Work array: sphere state of the parcels of a cell
-        DynamicList<sphere> spheres_;
-
-        //- Work array: nParticle of the parcels of a cell
-        DynamicList<scalar> weights_;
-
 
     // Protected Member Functions
 
@@ -171,10 +165,11 @@ protected:
             p.omega() = s.omega;
         }
 
-        //- Fill spheres_ and weights_ from the parcels of a cell and return
-        //  bounds: gBound >= max |U_i - U_j|, cMax = max |U_i - Umean|,
-        //  sumC = sum |U_i - Umean|, dMax, wMax, wSum
-        void snapshot
+        //- Bounds over the parcels of a cell (read in place, nothing
+        //  copied): gBound >= max |U_i - U_j|, cMax = max |U_i - Umean|,
+        //  sumC = sum |U_i - Umean|, dMax, wMax = max nParticle,
+        //  wSum = sum nParticle
+        void cellBounds
         (
             const UList<parcelType*>& parcels,
             scalar& gBound,
@@ -183,7 +178,7 @@ protected:
             scalar& dMax,
             scalar& wMax,
             scalar& wSum
-        );
+        ) const;
 
         //- Collide the parcels of one cell (N >= 2) of volume V over dt
         virtual void collideCell

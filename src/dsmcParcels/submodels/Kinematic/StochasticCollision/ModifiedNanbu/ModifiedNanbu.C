@@ -26,7 +26,9 @@ Foam::ModifiedNanbu<CloudType>::ModifiedNanbu
     CloudType& owner
 )
 :
-    DSMCCollision<CloudType>(dict, owner, typeName)
+    DSMCCollision<CloudType>(dict, owner, typeName),
+    before_(),
+    changedAt_()
 {}
 
 
@@ -36,7 +38,9 @@ Foam::ModifiedNanbu<CloudType>::ModifiedNanbu
     const ModifiedNanbu<CloudType>& cm
 )
 :
-    DSMCCollision<CloudType>(cm)
+    DSMCCollision<CloudType>(cm),
+    before_(),
+    changedAt_()
 {}
 
 
@@ -54,12 +58,10 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
     using constant::mathematical::pi;
 
     const label N = parcels.size();
-    DynamicList<sphere>& s = this->spheres_;
-    const DynamicList<scalar>& w = this->weights_;
     DSMCRandom& rnd = this->rnd();
 
     scalar gBound, cMax, sumC, dMax, wMax, wSum;
-    this->snapshot(parcels, gBound, cMax, sumC, dMax, wMax, wSum);
+    this->cellBounds(parcels, gBound, cMax, sumC, dMax, wMax, wSum);
 
     // Upper bounds of N P_ij = N w_j sigma_ij g_ij dt/V (Eq. 2) and of
     // P_i = sum_j P_ij <= (w_max sigma_max dt/V) sum_j (|c_i| + |c_j|)
@@ -73,11 +75,13 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
         qMax = 0;
         for (label i = 0; i < N; ++i)
         {
+            const parcelType& pI = *parcels[i];
             for (label j = i + 1; j < N; ++j)
             {
+                const parcelType& pJ = *parcels[j];
                 const scalar sigmaG =
-                    pi*sqr(0.5*(s[i].d + s[j].d))*mag(s[j].U - s[i].U);
-                qMax = max(qMax, max(w[i], w[j])*sigmaG);
+                    pi*sqr(0.5*(pI.d() + pJ.d()))*mag(pJ.U() - pI.U());
+                qMax = max(qMax, max(pI.nParticle(), pJ.nParticle())*sigmaG);
             }
         }
         qMax *= N*dt/V;
@@ -106,16 +110,20 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
     const scalar dts = dt/nSub;
     const scalar rN = N;
 
+    // No N P_ij of a sub-step exceeds qMax/nSub; with a margin far above
+    // the round-off of either product, a draw at or above qSkip cannot
+    // collide, so its partner need not be read (most draws: mean P_i is
+    // small)
+    const scalar qSkip = (qMax/nSub)*(1 + 1e-9);
+
+    changedAt_.setSize(N);
+
     for (label sub = 0; sub < nSub; ++sub)
     {
-        if (sub > 0)
-        {
-            // Start of a sub-step: partners with their current state
-            forAll(parcels, k)
-            {
-                s[k] = this->makeSphere(*parcels[k]);
-            }
-        }
+        // Partners are taken with their state at the start of the
+        // sub-step: a parcel's state is kept in before_ when it changes
+        changedAt_ = -1;
+        before_.clear();
 
         for (label i = 0; i < N; ++i)
         {
@@ -128,22 +136,35 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
                 continue;   // P_ii = 0
             }
 
-            const sphere& si = s[i];
-            const sphere& sj = s[j];
+            const scalar u = R*rN - j;
+            if (u >= qSkip)
+            {
+                continue;
+            }
+
+            // Parcel i has not changed yet in this sub-step (only i
+            // changes, at its own turn)
+            const sphere si(this->makeSphere(*parcels[i]));
+            const sphere sj
+            (
+                changedAt_[j] < 0
+              ? this->makeSphere(*parcels[j])
+              : before_[changedAt_[j]]
+            );
 
             const vector g(sj.U - si.U);
             const scalar magG = mag(g);
 
             // N P_ij for this sub-step (Eq. 2)
             const scalar q =
-                rN*w[j]*pi*sqr(0.5*(si.d + sj.d))*magG*dts/V;
+                rN*parcels[j]->nParticle()*pi*sqr(0.5*(si.d + sj.d))*magG*dts/V;
 
             if (q > 1 + SMALL)
             {
                 ++stats.nOverflow;  // cannot happen with nSub above
             }
 
-            if (R*rN - j < q)
+            if (u < q)
             {
                 // Configuration of the collision: contact normal over the
                 // collision cross-section
@@ -156,6 +177,8 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
                 // Only particle i is replaced (Eq. 9-10)
                 sphere snew(si);
                 HardSphereImpulse::applyToFirst(snew, n, J);
+                changedAt_[i] = before_.size();
+                before_.append(si);
                 this->storeSphere(snew, *parcels[i]);
 
                 stats.nColl += 1;

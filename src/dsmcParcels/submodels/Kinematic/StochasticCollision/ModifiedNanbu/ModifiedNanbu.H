@@ -86,6 +86,17 @@ public:
 
 protected:
 
+    // Protected Data
+
+        //- Work array: the states at the start of the sub-step of the
+        //  parcels of a cell that have collided in it
+        DynamicList<sphere> before_;
+
+        //- Work array: for each parcel of a cell, its entry in before_
+        //  (-1: unchanged in the sub-step)
+        labelList changedAt_;
+
+
     // Protected Member Functions
 
         //- Collide the parcels of one cell

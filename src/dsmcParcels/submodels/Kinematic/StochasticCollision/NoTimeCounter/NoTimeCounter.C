@@ -57,7 +57,7 @@ void Foam::NoTimeCounter<CloudType>::collideCell
     DSMCRandom& rnd = this->rnd();
 
     scalar gBound, cMax, sumC, dMax, wMax, wSum;
-    this->snapshot(parcels, gBound, cMax, sumC, dMax, wMax, wSum);
+    this->cellBounds(parcels, gBound, cMax, sumC, dMax, wMax, wSum);
 
     const scalar wMean = wSum/N;
     scalar sigmaGMax = pi*sqr(dMax)*gBound;
