@@ -9,6 +9,9 @@ default on; off: ParticleForceList's virtual calls and the interpolations).  Sam
 torque and DSMC collisions, parcels crossing faces and both cyclic pairs:
 the two must agree to round-off.  Parcels are also put in cell order
 (``reorderInterval``): that changes only the order of the cell sums.
+Modified Nanbu skips the partner of a draw that cannot collide
+(``skipDrawsAboveBound`` in its coefficients, default on): bitwise the
+collisions of testing every draw.
 """
 
 from __future__ import annotations
@@ -75,6 +78,43 @@ def test_fast_paths_match_general_ones(tmp_path):
     report("fast paths (stored tets, direct forces) vs general", max(errors.values()), a.wall_time,
            general_wall=b.wall_time, **errors)
     assert max(errors.values()) < 1e-10
+
+
+def test_nanbu_draws_above_the_bound_skip_only_what_cannot_collide(tmp_path):
+    """Modified Nanbu reads a partner only for a draw R N - j below the
+    cell's bound of N P_ij (``skipDrawsAboveBound``, default on): the same
+    collisions, bitwise, as testing every draw.  A small riser with a
+    strong fluctuation (many collisions a step) at a time step large
+    enough that some cells are sub-cycled."""
+    params = RiserParameters(
+        ny=6, nz=6, parcels=4000, width=0.025, height=0.03125, end_time=0.01,
+        write_interval=0.01, delta_t=5e-4, fluctuation_velocity=1.0,
+        forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
+    )
+    skip, every = tmp_path / "skip", tmp_path / "every"
+    write_riser_case(skip, params)
+    with FoamFile(skip / "system" / "controlDict") as cd:
+        cd["adjustTimeStep"] = False
+        cd["writeFormat"] = "ascii"
+        cd["writePrecision"] = 17
+    shutil.copytree(skip, every)
+    with FoamFile(every / "constant" / "cloudProperties") as cp:
+        cp["subModels", "modifiedNanbuCoeffs", "skipDrawsAboveBound"] = False
+
+    a = run_foam(skip, "dsmcParcelFoam", timeout=600)
+    b = run_foam(every, "dsmcParcelFoam", timeout=600)
+    assert "skip their partner" in a.log and "every draw computes" in b.log
+
+    stats = [np.loadtxt(next(case.glob("postProcessing/cloud/modifiedNanbu/*/collisions.dat")))
+             for case in (skip, every)]
+    np.testing.assert_array_equal(stats[0], stats[1])
+    n_coll, n_parcels, n_sub_max = stats[0][:, 3], stats[0][:, 2], stats[0][:, 9]
+    assert n_coll.min() > 0 and n_coll.mean() / n_parcels.mean() > 0.01
+    assert n_sub_max.max() > 1, "no cell was sub-cycled: the case does not reach the sub-cycled path"
+    for field in ("U", "omega", "origId"):
+        np.testing.assert_array_equal(read_lagrangian(skip, "0.01", field), read_lagrangian(every, "0.01", field))
+    report("modified Nanbu, draws above the bound skipped vs every draw tested", 0.0, a.wall_time,
+           every_draw_wall=b.wall_time, collisions_per_step=float(n_coll.mean()))
 
 
 def _by_orig_id(case, time_name):

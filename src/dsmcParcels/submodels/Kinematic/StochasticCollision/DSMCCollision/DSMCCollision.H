@@ -58,6 +58,8 @@ Usage
             maxSubCycles    100;    // optional: FatalError beyond this
             log             true;   // optional: one Info line per step
             writeFile       true;   // optional: collisions.dat
+            skipDrawsAboveBound true; // optional (modifiedNanbu): false
+                                    // tests every draw (the same results)
         }
     }
     \endverbatim

@@ -27,9 +27,25 @@ Foam::ModifiedNanbu<CloudType>::ModifiedNanbu
 )
 :
     DSMCCollision<CloudType>(dict, owner, typeName),
+    skipDrawsAboveBound_
+    (
+        this->coeffDict().template getOrDefault<bool>
+        (
+            "skipDrawsAboveBound",
+            true
+        )
+    ),
     before_(),
     changedAt_()
-{}
+{
+    Info<< "    " << this->modelType() << ": "
+        << (
+               skipDrawsAboveBound_
+             ? "draws above the cell's bound of N P_ij skip their partner"
+             : "every draw computes its N P_ij"
+           )
+        << endl;
+}
 
 
 template<class CloudType>
@@ -39,6 +55,7 @@ Foam::ModifiedNanbu<CloudType>::ModifiedNanbu
 )
 :
     DSMCCollision<CloudType>(cm),
+    skipDrawsAboveBound_(cm.skipDrawsAboveBound_),
     before_(),
     changedAt_()
 {}
@@ -113,8 +130,10 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
     // No N P_ij of a sub-step exceeds qMax/nSub; with a margin far above
     // the round-off of either product, a draw at or above qSkip cannot
     // collide, so its partner need not be read (most draws: mean P_i is
-    // small)
-    const scalar qSkip = (qMax/nSub)*(1 + 1e-9);
+    // small).  The results are those of testing every draw (bitwise:
+    // tests/test_performance_paths.py)
+    const scalar qSkip =
+        skipDrawsAboveBound_ ? (qMax/nSub)*(1 + 1e-9) : GREAT;
 
     changedAt_.setSize(N);
 

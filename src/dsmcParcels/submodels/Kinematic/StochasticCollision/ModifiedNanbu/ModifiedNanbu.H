@@ -50,6 +50,11 @@ Description
     reported in the log and in collisions.dat (FatalError beyond
     maxSubCycles).
 
+    A draw with R N - j at or above the cell's bound of N P_ij cannot
+    collide: its partner is not read (most draws when P_i is small;
+    keyword skipDrawsAboveBound, default true, false tests every draw with
+    the same results).
+
     Momentum and energy are conserved only on average (one partner
     changes).
 
@@ -87,6 +92,11 @@ public:
 protected:
 
     // Protected Data
+
+        //- A draw R N - j at or above the cell's bound of N P_ij skips its
+        //  partner (coeffs keyword skipDrawsAboveBound, default true;
+        //  false computes N P_ij for every draw, as the scheme is written)
+        const bool skipDrawsAboveBound_;
 
         //- Work array: the states at the start of the sub-step of the
         //  parcels of a cell that have collided in it
