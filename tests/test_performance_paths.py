@@ -36,6 +36,16 @@ def _positions(case, time_name):
     return xyz, cells
 
 
+def _write_exact_case(case, params: RiserParameters) -> None:
+    """The riser case at a fixed time step, written in full precision: two
+    runs of it can be compared bit for bit."""
+    write_riser_case(case, params)
+    with FoamFile(case / "system" / "controlDict") as cd:
+        cd["adjustTimeStep"] = False
+        cd["writeFormat"] = "ascii"
+        cd["writePrecision"] = 17
+
+
 def test_fast_paths_match_general_ones(tmp_path):
     params = RiserParameters(
         ny=10, nz=10, parcels=3000, width=0.025, height=0.03125, end_time=float(END),
@@ -43,11 +53,7 @@ def test_fast_paths_match_general_ones(tmp_path):
         forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
     )
     fast, general = tmp_path / "fast", tmp_path / "general"
-    write_riser_case(fast, params)
-    with FoamFile(fast / "system" / "controlDict") as cd:
-        cd["adjustTimeStep"] = False
-        cd["writeFormat"] = "ascii"
-        cd["writePrecision"] = 17
+    _write_exact_case(fast, params)
     shutil.copytree(fast, general)
     with FoamFile(general / "constant" / "cloudProperties") as cp:
         cp["solution", "cacheTetGeometry"] = False
@@ -92,11 +98,7 @@ def test_nanbu_draws_above_the_bound_skip_only_what_cannot_collide(tmp_path):
         forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
     )
     skip, every = tmp_path / "skip", tmp_path / "every"
-    write_riser_case(skip, params)
-    with FoamFile(skip / "system" / "controlDict") as cd:
-        cd["adjustTimeStep"] = False
-        cd["writeFormat"] = "ascii"
-        cd["writePrecision"] = 17
+    _write_exact_case(skip, params)
     shutil.copytree(skip, every)
     with FoamFile(every / "constant" / "cloudProperties") as cp:
         cp["subModels", "modifiedNanbuCoeffs", "skipDrawsAboveBound"] = False
@@ -138,11 +140,7 @@ def test_parcel_reordering_changes_only_round_off(tmp_path):
         forces=SEED_FORCES, torque_model="viscousTorque", collision_model="none",
     )
     cases = {name: tmp_path / name for name in ("never", "every", "default")}
-    write_riser_case(cases["never"], params)
-    with FoamFile(cases["never"] / "system" / "controlDict") as cd:
-        cd["adjustTimeStep"] = False
-        cd["writeFormat"] = "ascii"
-        cd["writePrecision"] = 17
+    _write_exact_case(cases["never"], params)
     for name in ("every", "default"):
         shutil.copytree(cases["never"], cases[name])
     for name, interval in (("never", 0), ("every", 1)):
