@@ -23,6 +23,7 @@ import numpy as np
 from foamlib import FoamFile
 
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
+from dsmcparcel.series import read_collision_series
 from conftest import read_lagrangian, report, run_foam
 
 END = "0.02"
@@ -107,12 +108,12 @@ def test_nanbu_draws_above_the_bound_skip_only_what_cannot_collide(tmp_path):
     b = run_foam(every, "dsmcParcelFoam", timeout=600)
     assert "skip their partner" in a.log and "every draw computes" in b.log
 
-    stats = [np.loadtxt(next(case.glob("postProcessing/cloud/modifiedNanbu/*/collisions.dat")))
-             for case in (skip, every)]
-    np.testing.assert_array_equal(stats[0], stats[1])
-    n_coll, n_parcels, n_sub_max = stats[0][:, 3], stats[0][:, 2], stats[0][:, 9]
-    assert n_coll.min() > 0 and n_coll.mean() / n_parcels.mean() > 0.01
-    assert n_sub_max.max() > 1, "no cell was sub-cycled: the case does not reach the sub-cycled path"
+    stats, stats_every = (read_collision_series(case, "modifiedNanbu") for case in (skip, every))
+    for name, column in stats.items():
+        np.testing.assert_array_equal(column, stats_every[name], err_msg=f"collisions.dat {name}")
+    n_coll = stats["nColl"]
+    assert n_coll.min() > 0 and n_coll.mean() / stats["nParcels"].mean() > 0.01
+    assert stats["nSubMax"].max() > 1, "no cell was sub-cycled: the case does not reach the sub-cycled path"
     for field in ("U", "omega", "origId"):
         np.testing.assert_array_equal(read_lagrangian(skip, "0.01", field), read_lagrangian(every, "0.01", field))
     report("modified Nanbu, draws above the bound skipped vs every draw tested", 0.0, a.wall_time,
