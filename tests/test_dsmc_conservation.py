@@ -16,9 +16,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from conftest import report
-from dsmc_common import GasSpec, finish, start, statistics, write_gas_case
+from dsmc_common import GasSpec, finish, set_control, start, statistics, write_gas_case
 
 
 def initial_momentum(case, spec):
@@ -80,3 +81,42 @@ def test_nanbu_momentum_drift_statistical(tmp_path):
     assert 0.2 < np.sqrt(np.mean(z_all**2)) < 2.5
     # shrinks like 1/sqrt(N): slope -0.5 within its (3-dof) noise
     assert -1.0 < slope < -0.1
+
+
+@pytest.mark.parametrize("model", ["modifiedNanbu", "noTimeCounter"])
+def test_cloud_moments_after_the_collisions_are_those_of_the_parcels(tmp_path, model):
+    """The step's sums are taken in the tracking pass, before the collisions, and corrected for
+    each parcel a collision changes (parcelSums::changeMotion): the cloud moments collisions.dat
+    gives for the last step must be those of the parcels written at its end, to round-off.  A
+    missing or wrong correction is of the size of one step's collisions: here about 1e-2 of the
+    translational energy (e = 0.7) and of the rotational one (friction)."""
+    from conftest import read_lagrangian
+
+    spec = GasSpec(n_parcels=4000, nu0=10.0, e=0.7, muF=0.3, spin_scale=200.0, model=model,
+                   delta_t=0.005, end_time=0.05)
+    case = write_gas_case(tmp_path / model, spec)
+    set_control(case, writePrecision=17)
+    r = finish(start(case))
+    s = statistics(case, spec.model)
+    end = f"{spec.end_time:g}"
+
+    U, omega = read_lagrangian(case, end, "U"), read_lagrangian(case, end, "omega")
+    d, rho, n = (read_lagrangian(case, end, f) for f in ("d", "rho", "nParticle"))
+    m = n * rho * math.pi / 6 * d**3                     # nParticle times the particle mass
+    expected = {
+        "M": m.sum(),
+        "Px": (m * U[:, 0]).sum(), "Py": (m * U[:, 1]).sum(), "Pz": (m * U[:, 2]).sum(),
+        "Pscale": (m * np.linalg.norm(U, axis=1)).sum(),
+        "Etrans": 0.5 * (m * (U**2).sum(axis=1)).sum(),
+        "Erot": 0.5 * (0.1 * m * d**2 * (omega**2).sum(axis=1)).sum(),
+    }
+    # momentum: relative to the momentum scale (the mean is near zero)
+    scale = {"Px": expected["Pscale"], "Py": expected["Pscale"], "Pz": expected["Pscale"]}
+    errors = {k: abs(s[k][-1] - v) / scale.get(k, abs(v)) for k, v in expected.items()}
+    last_change = {k: abs(s[k][-1] - s[k][-2]) / abs(s[k][-1]) for k in ("Etrans", "Erot")}
+    report(f"{model}: cloud moments after the collisions vs the parcels", max(errors.values()),
+           r.wall_time, collisions_last_step=s["nColl"][-1], **{f"change_{k}": v for k, v in last_change.items()})
+    assert s["nColl"][-1] > 100
+    assert min(last_change.values()) > 1e-4      # the last step's collisions change what is compared
+    for k, err in errors.items():
+        assert err < 1e-12, f"{k}: collisions.dat {s[k][-1]!r}, parcels {expected[k]!r}"

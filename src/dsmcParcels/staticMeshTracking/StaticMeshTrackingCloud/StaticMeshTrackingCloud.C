@@ -139,14 +139,14 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
     const vectorField pendingU(std::move(pendingUCorrection_));
     pendingUCorrection_.clear();
 
-    // Nothing changes the parcels after the tracking but a collision
-    // model: without one, the step's sums (no collision moments) are taken
-    // here; with one, the cell occupancy it reads is filled here
+    // The step's sums are taken here, each parcel after its move.  Nothing
+    // changes the parcels after the tracking but a collision model: with
+    // one, the sums carry its moments and majorants, it reads the cell
+    // occupancy filled here, and it corrects the sums for the parcels it
+    // changes
     const bool collides = collisionModelActive();
-    if (!collides)
-    {
-        sums_.reset(this->mesh().nCells(), false);
-    }
+    sums_.reset(this->mesh().nCells(), collides);
+    motionSums_ = false;
 
     // The cell occupancy (the collision model's parcels per cell) is
     // filled here, in the order buildCellOccupancy gives (the cloud's list
@@ -193,10 +193,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
             {
                 if (!td.switchProcessor)
                 {
-                    if (!collides)
-                    {
-                        sums_.add(p);
-                    }
+                    sums_.add(p);
                     if (occupancy)
                     {
                         (*occupancy)[p.cell()].append(&p);
@@ -307,7 +304,11 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
         }
     }
 
-    if (!collides)
+    if (collides)
+    {
+        motionSums_ = true;
+    }
+    else
     {
         checkParcelCount(sums_);
         sums_.reduce();
@@ -324,6 +325,7 @@ template<class CloudType>
 void Foam::StaticMeshTrackingCloud<CloudType>::cloudReset(StaticMeshTrackingCloud<CloudType>& c)
 {
     sumsValid_ = false;
+    motionSums_ = false;
     pendingUCorrection_.clear();
     occupancySize_ = -1;
     CloudType::cloudReset(c);
@@ -351,6 +353,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     reorderAfterWrite_(false),
     sums_(),
     sumsValid_(false),
+    motionSums_(false),
     pendingUCorrection_(),
     occupancySize_(-1)
 {
@@ -373,6 +376,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     reorderAfterWrite_(c.reorderAfterWrite_),
     sums_(),
     sumsValid_(false),
+    motionSums_(false),
     pendingUCorrection_(),
     occupancySize_(-1)
 {}
@@ -394,6 +398,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     reorderAfterWrite_(c.reorderAfterWrite_),
     sums_(),
     sumsValid_(false),
+    motionSums_(false),
     pendingUCorrection_(),
     occupancySize_(-1)
 {}
@@ -408,15 +413,26 @@ const Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::sums()
     {
         sumParcels(sums_);
         sumsValid_ = true;
+        motionSums_ = false;
     }
     return sums_;
 }
 
 
 template<class CloudType>
-Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::beginSums()
+Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::collisionSums()
 {
-    sums_.reset(this->mesh().nCells(), collisionModelActive());
+    if (!motionSums_)
+    {
+        // Not taken in the tracking pass (moving mesh), or read and
+        // reduced since: taken here, as that pass takes them
+        sums_.reset(this->mesh().nCells(), true);
+        for (const parcelType& p : *this)
+        {
+            sums_.add(p);
+        }
+    }
+    motionSums_ = false;
     sumsValid_ = false;
     return sums_;
 }
@@ -498,6 +514,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::applyVelocityCorrection()
         }
         pendingUCorrection_.clear();
         sumsValid_ = false;
+        motionSums_ = false;
     }
 }
 
@@ -536,6 +553,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::motion
     }
 
     sumsValid_ = false;
+    motionSums_ = false;
 
     if (!mesh.moving() && !mesh.changing())
     {

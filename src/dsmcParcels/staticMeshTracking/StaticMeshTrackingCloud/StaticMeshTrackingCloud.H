@@ -29,10 +29,11 @@ Description
         (reorderParcelsByCell; keyword reorderInterval, default 100 time
         steps, 0: never);
       - takes the step's sums over the parcels (parcelSums) in the tracking
-        pass when nothing changes the parcels after it, else in the
-        collision model's pass over the cells (beginSums/endSums) or, when
-        none takes them, in one pass when they are first asked for, and
-        serves them to the cloud, the solver and the submodels
+        pass, where each parcel is in cache after its move; a collision
+        model corrects them for the parcels it changes after that
+        (collisionSums/endSums).  Where the tracking pass took none
+        (moving mesh) they are taken in one pass when first asked for.
+        They serve the cloud, the solver and the submodels
         (parcelSumsProvider);
       - with a stochastic collision model, fills the cell occupancy
         (KinematicCloud::cellOccupancy, the parcels of each cell) in the
@@ -113,6 +114,11 @@ private:
         //  the parcels move or change velocity)
         bool sumsValid_;
 
+        //- Whether sums_ are of the parcels as the tracking pass left
+        //  them, with the collision moments, not yet reduced: the
+        //  collision model's to correct and end
+        bool motionSums_;
+
         //- Per cell: a velocity change still to be given to the parcels
         //  of the cell (empty: none); given in the next tracking pass
         vectorField pendingUCorrection_;
@@ -132,7 +138,7 @@ private:
         void readControls();
 
         //- A stochastic collision model changes the parcels after the
-        //  tracking (the sums then carry its moments and are taken after it)
+        //  tracking (the sums then carry its moments and majorants)
         bool collisionModelActive() const;
 
         //- The step's sums over the parcels as they are now, in a pass of
@@ -214,10 +220,11 @@ public:
             //  global)
             virtual const parcelSums& sums();
 
-            //- The sums zeroed, for a pass that adds every parcel once
-            virtual parcelSums& beginSums();
+            //- The sums of the parcels as the tracking pass left them, for
+            //  the collision model to correct
+            virtual parcelSums& collisionSums();
 
-            //- The end of that pass (checked, reduced, valid)
+            //- The end of the collision stage (checked, reduced, valid)
             virtual void endSums();
 
             //- Eq. 16: solid volume fraction per cell, as

@@ -26,9 +26,13 @@ Description
     collision model (collisionMoments) also the moments the collision
     frequency and the collision diagnostics need: per cell the sums of
     n d^2 and n |U|^2, over the cloud the mass-weighted squared velocity
-    components and speed.  Taken in whichever pass over the parcels comes
-    last after their state is final for the step, so that no pass is spent
-    on them alone.
+    components and speed; and per cell the majorants of the collision
+    stage: the range of the velocities, the largest diameter and the
+    largest nParticle.  Taken in the tracking pass, where each parcel is in
+    cache after its move, so that no pass is spent on them alone.  A
+    collision model that changes a parcel's velocity and spin after that
+    corrects them (changeMotion); the majorants stay those of the parcels
+    as the motion left them, which is what the collision stage needs.
 
 \*---------------------------------------------------------------------------*/
 
@@ -67,6 +71,18 @@ public:
 
         //- Per cell (collisionMoments): sum of nParticle |U|^2 [m^2/s^2]
         scalarField cellParticlesU2;
+
+        //- Per cell (collisionMoments): the smallest and the largest of
+        //  each velocity component of the parcels as added [m/s]; not
+        //  corrected by changeMotion
+        vectorField cellUMin;
+        vectorField cellUMax;
+
+        //- Per cell (collisionMoments): the largest parcel diameter [m]
+        scalarField cellDMax;
+
+        //- Per cell (collisionMoments): the largest nParticle
+        scalarField cellWMax;
 
         //- Mass of the physical particles [kg]
         scalar mass = 0;
@@ -118,12 +134,20 @@ public:
             cellParticlesU.setSize(nCells);
             cellParticlesD2.setSize(nMoments);
             cellParticlesU2.setSize(nMoments);
+            cellUMin.setSize(nMoments);
+            cellUMax.setSize(nMoments);
+            cellDMax.setSize(nMoments);
+            cellWMax.setSize(nMoments);
             cellVolume = Zero;
             cellMass = Zero;
             cellParticles = Zero;
             cellParticlesU = Zero;
             cellParticlesD2 = Zero;
             cellParticlesU2 = Zero;
+            cellUMin = vector::uniform(GREAT);
+            cellUMax = vector::uniform(-GREAT);
+            cellDMax = Zero;
+            cellWMax = Zero;
             mass = 0;
             momentum = Zero;
             nParticle = 0;
@@ -148,24 +172,37 @@ public:
             ++nParcels;
         }
 
-        //- Add the parcels of cell celli in turn, as add() does, with the
-        //  running sums in registers over the cell: add() stores them
-        //  after each parcel, since the cell arrays might alias them.  The
-        //  same operations in the same order: the same sums to the bit.
+        //- Correct the sums for a change of parcel p's velocity and spin
+        //  to U and omega: called before p is given them, before
+        //  reduce().  The majorants are left as they are.
         template<class ParcelType>
-        inline void addCell
+        inline void changeMotion
         (
-            const label celli,
-            const UList<ParcelType*>& parcels
+            const ParcelType& p,
+            const vector& U,
+            const vector& omega
         )
         {
-            running r(load(celli));
-            for (const ParcelType* p : parcels)
+            const label celli = p.cell();
+            const scalar np = p.nParticle();
+            const scalar m = p.mass();
+            const vector& U0 = p.U();
+            const vector dU(U - U0);
+
+            cellParticlesU[celli] += np*dU;
+            momentum += np*m*dU;
+            kineticEnergy += np*0.5*m*((U & U) - (U0 & U0));
+            rotationalEnergy +=
+                0.5*np*p.momentOfInertia()
+               *(magSqr(omega) - magSqr(p.omega()));
+
+            if (collisionMoments)
             {
-                r.add(*p, collisionMoments);
+                const scalar wm = np*m;
+                cellParticlesU2[celli] += np*(magSqr(U) - magSqr(U0));
+                massU2 += wm*(cmptMultiply(U, U) - cmptMultiply(U0, U0));
+                massSpeed += wm*(mag(U) - mag(U0));
             }
-            store(celli, r);
-            nParcels += parcels.size();
         }
 
         //- Sum the cloud totals over the processors (the cell sums stay
@@ -199,6 +236,8 @@ private:
             scalar cellVolume, cellMass, cellParticles;
             vector cellParticlesU;
             scalar cellParticlesD2, cellParticlesU2;
+            vector cellUMin, cellUMax;
+            scalar cellDMax, cellWMax;
             scalar mass;
             vector momentum;
             scalar nParticle, kineticEnergy, rotationalEnergy, minRhoD2;
@@ -231,6 +270,10 @@ private:
                     cellParticlesU2 += np*magSqr(U);
                     massU2 += wm*cmptMultiply(U, U);
                     massSpeed += wm*mag(U);
+                    cellUMin = min(cellUMin, U);
+                    cellUMax = max(cellUMax, U);
+                    cellDMax = max(cellDMax, p.d());
+                    cellWMax = max(cellWMax, np);
                 }
             }
         };
@@ -247,6 +290,10 @@ private:
                 cellParticlesU[celli],
                 collisionMoments ? cellParticlesD2[celli] : 0,
                 collisionMoments ? cellParticlesU2[celli] : 0,
+                collisionMoments ? cellUMin[celli] : Zero,
+                collisionMoments ? cellUMax[celli] : Zero,
+                collisionMoments ? cellDMax[celli] : 0,
+                collisionMoments ? cellWMax[celli] : 0,
                 mass, momentum, nParticle, kineticEnergy, rotationalEnergy,
                 minRhoD2, massU2, massSpeed
             };
@@ -263,6 +310,10 @@ private:
             {
                 cellParticlesD2[celli] = r.cellParticlesD2;
                 cellParticlesU2[celli] = r.cellParticlesU2;
+                cellUMin[celli] = r.cellUMin;
+                cellUMax[celli] = r.cellUMax;
+                cellDMax[celli] = r.cellDMax;
+                cellWMax[celli] = r.cellWMax;
             }
             mass = r.mass;
             momentum = r.momentum;

@@ -50,14 +50,16 @@ public:
         //- The sums over the parcels as they are now (cloud totals global)
         virtual const parcelSums& sums() = 0;
 
-        //- For a submodel whose pass over every parcel is the step's last
-        //  change to them (the collision model): the sums, zeroed, to add
-        //  each parcel to once in that pass, so that none is spent on the
-        //  sums alone ...
-        virtual parcelSums& beginSums() = 0;
+        //- For the collision model, whose changes to the parcels'
+        //  velocities and spins are the step's last: the sums of the
+        //  parcels as the motion left them, with the collision moments and
+        //  the per-cell majorants, taken in the tracking pass (or in a pass
+        //  now if it took none).  The model corrects them for each parcel
+        //  it changes (parcelSums::changeMotion) ...
+        virtual parcelSums& collisionSums() = 0;
 
-        //- ... and the end of that pass: every parcel is checked to be
-        //  added, the totals are made global and the sums serve until the
+        //- ... and ends its stage: every parcel is checked to be summed,
+        //  the totals are made global and the sums serve until the
         //  parcels next move
         virtual void endSums() = 0;
 };

@@ -111,60 +111,6 @@ const Foam::parcelSums& Foam::DSMCCollision<CloudType>::cloudSums()
 
 
 template<class CloudType>
-void Foam::DSMCCollision<CloudType>::cellBounds
-(
-    const UList<parcelType*>& parcels,
-    scalar& gBound,
-    scalar& cMax,
-    scalar& sumC,
-    scalar& dMax,
-    scalar& wMax,
-    scalar& wSum
-) const
-{
-    const label N = parcels.size();
-
-    vector Umean(Zero);
-    vector Umin(vector::uniform(GREAT));
-    vector Umax(vector::uniform(-GREAT));
-    dMax = 0;
-    wMax = 0;
-    wSum = 0;
-
-    for (const parcelType* p : parcels)
-    {
-        // The step sums after the collisions read the spin too: its cache
-        // line is requested with the velocity's, so that both come from
-        // memory together (without it the sums wait for it: 6-7 ms a step
-        // more on the seed's 80x80 riser)
-        __builtin_prefetch(&p->omega());
-        const vector& U = p->U();
-        Umean += U;
-        Umin = min(Umin, U);
-        Umax = max(Umax, U);
-        dMax = max(dMax, p->d());
-        wMax = max(wMax, p->nParticle());
-        wSum += p->nParticle();
-    }
-    Umean /= N;
-
-    // The cell's parcels are in cache from the loop above
-    cMax = 0;
-    sumC = 0;
-    for (const parcelType* p : parcels)
-    {
-        const scalar c = mag(p->U() - Umean);
-        cMax = max(cMax, c);
-        sumC += c;
-    }
-
-    // |U_i - U_j| <= |U_i - Umean| + |U_j - Umean| <= 2 cMax, and
-    // |U_i - U_j|^2 <= sum over components of the squared ranges
-    gBound = min(2*cMax, mag(Umax - Umin));
-}
-
-
-template<class CloudType>
 void Foam::DSMCCollision<CloudType>::collide
 (
     typename CloudType::parcelType::trackingData& td,
@@ -181,13 +127,11 @@ void Foam::DSMCCollision<CloudType>::collide
 
     stepStats stats;
 
-    // The collisions are the step's last change to the parcels: the step's
-    // sums are taken here, cell by cell while its parcels are in cache,
-    // instead of in a pass of their own after this one.  The cell sums are
-    // those of the cloud's list order (the occupancy keeps it within a
-    // cell); the cloud totals are summed in cell order (round-off).
+    // The step's sums, taken in the tracking pass with the cells'
+    // majorants: the models read the majorants and correct the sums for
+    // each parcel they change
     parcelSumsProvider& provider = sumsProvider();
-    parcelSums& sums = provider.beginSums();
+    parcelSums& sums = provider.collisionSums();
 
     forAll(pInCell, celli)
     {
@@ -195,10 +139,8 @@ void Foam::DSMCCollision<CloudType>::collide
 
         if (cellParcels.size() >= 2)
         {
-            collideCell(cellParcels, V[celli], dt, stats);
+            collideCell(cellParcels, celli, V[celli], dt, sums, stats);
         }
-
-        sums.addCell(celli, cellParcels);
     }
 
     provider.endSums();

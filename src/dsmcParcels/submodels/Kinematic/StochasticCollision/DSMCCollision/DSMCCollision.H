@@ -32,11 +32,13 @@ Description
       - the parcels of each cell: the cloud's cell occupancy
         (KinematicCloud::cellOccupancy, updated after each motion; cloud
         order within a cell);
+      - the step's sums of the cloud (parcelSumsProvider): taken in the
+        tracking pass with the cells' majorants of the collision stage
+        (velocity range, largest diameter and nParticle), corrected here
+        for each parcel a collision changes;
       - per-step diagnostics, reduced over processors, in the log and in
         postProcessing/<cloud>/<model>/<startTime>/collisions.dat; the
-        cloud moments in them are the step's sums of the cloud
-        (parcelSumsProvider), taken after the collisions in the pass the
-        cloud makes anyway.
+        cloud moments in them are those sums after the collisions.
 
     The parcel type must provide omega() and momentOfInertia()
     (SpinningParcel); the models are only instantiated (and so only
@@ -160,34 +162,31 @@ protected:
             return sphere{p.U(), p.omega(), p.mass(), p.d(), p.momentOfInertia()};
         }
 
-        //- Store velocity and spin of a sphere state in a parcel
-        inline static void storeSphere(const sphere& s, parcelType& p)
+        //- Store velocity and spin of a sphere state in a parcel, and
+        //  correct the step's sums for the change
+        inline static void storeSphere
+        (
+            const sphere& s,
+            parcelType& p,
+            parcelSums& sums
+        )
         {
+            sums.changeMotion(p, s.U, s.omega);
             p.U() = s.U;
             p.omega() = s.omega;
         }
 
-        //- Bounds over the parcels of a cell (read in place, nothing
-        //  copied): gBound >= max |U_i - U_j|, cMax = max |U_i - Umean|,
-        //  sumC = sum |U_i - Umean|, dMax, wMax = max nParticle,
-        //  wSum = sum nParticle
-        void cellBounds
-        (
-            const UList<parcelType*>& parcels,
-            scalar& gBound,
-            scalar& cMax,
-            scalar& sumC,
-            scalar& dMax,
-            scalar& wMax,
-            scalar& wSum
-        ) const;
-
-        //- Collide the parcels of one cell (N >= 2) of volume V over dt
+        //- Collide the parcels of cell celli (N >= 2) of volume V over dt;
+        //  sums are the step's sums of the parcels as the motion left them
+        //  (with the cell's majorants), to be corrected through
+        //  storeSphere for each parcel changed
         virtual void collideCell
         (
             const UList<parcelType*>& parcels,
+            const label celli,
             const scalar V,
             const scalar dt,
+            parcelSums& sums,
             stepStats& stats
         ) = 0;
 

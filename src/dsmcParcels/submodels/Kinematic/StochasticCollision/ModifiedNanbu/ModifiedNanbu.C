@@ -67,8 +67,10 @@ template<class CloudType>
 void Foam::ModifiedNanbu<CloudType>::collideCell
 (
     const UList<parcelType*>& parcels,
+    const label celli,
     const scalar V,
     const scalar dt,
+    parcelSums& sums,
     stepStats& stats
 )
 {
@@ -77,14 +79,17 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
     const label N = parcels.size();
     DSMCRandom& rnd = this->rnd();
 
-    scalar gBound, cMax, sumC, dMax, wMax, wSum;
-    this->cellBounds(parcels, gBound, cMax, sumC, dMax, wMax, wSum);
+    // The cell's majorants, taken in the tracking pass: no parcel of the
+    // cell has changed since.  |U_i - U_j| <= |range of U| = gBound
+    const scalar gBound = mag(sums.cellUMax[celli] - sums.cellUMin[celli]);
+    const scalar dMax = sums.cellDMax[celli];
+    const scalar wMax = sums.cellWMax[celli];
 
-    // Upper bounds of N P_ij = N w_j sigma_ij g_ij dt/V (Eq. 2) and of
-    // P_i = sum_j P_ij <= (w_max sigma_max dt/V) sum_j (|c_i| + |c_j|)
+    // Upper bound of N P_ij = N w_j sigma_ij g_ij dt/V (Eq. 2), which is
+    // also one of P_i = sum_j P_ij (Eq. 1)
     const scalar coeffMax = wMax*pi*sqr(dMax)*dt/V;
     scalar qMax = N*coeffMax*gBound;
-    stats.maxPi = max(stats.maxPi, coeffMax*(N*cMax + sumC));
+    stats.maxPi = max(stats.maxPi, qMax);
 
     if (qMax > 1)
     {
@@ -198,7 +203,7 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
                 HardSphereImpulse::applyToFirst(snew, n, J);
                 changedAt_[i] = before_.size();
                 before_.append(si);
-                this->storeSphere(snew, *parcels[i]);
+                this->storeSphere(snew, *parcels[i], sums);
 
                 stats.nColl += 1;
                 stats.nEvents += 1;

@@ -42,7 +42,8 @@ Description
     term), so the result does not depend on the order of the parcels.
 
     Time step limit: where the cheap bound N w_max sigma_max g_max dt/V
-    (g_max <= min(2 max|U - Umean|, |range of U|)) exceeds 1, the exact
+    (g_max = |range of U|, w_max, the range and d_max the cell's majorants
+    in the step's sums, taken in the tracking pass) exceeds 1, the exact
     largest N P_ij of the cell is computed (O(N^2)) and, if it exceeds 1,
     the collision stage of that cell is sub-cycled with
     nSub = ceil(max N P_ij) sub-steps of dt/nSub (each parcel then collides
@@ -113,8 +114,10 @@ protected:
         virtual void collideCell
         (
             const UList<parcelType*>& parcels,
+            const label celli,
             const scalar V,
             const scalar dt,
+            parcelSums& sums,
             stepStats& stats
         );
 

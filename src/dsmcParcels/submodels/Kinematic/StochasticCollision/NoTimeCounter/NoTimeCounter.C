@@ -43,11 +43,59 @@ Foam::NoTimeCounter<CloudType>::NoTimeCounter
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
 template<class CloudType>
+void Foam::NoTimeCounter<CloudType>::cellBounds
+(
+    const UList<parcelType*>& parcels,
+    scalar& gBound,
+    scalar& cMax,
+    scalar& sumC,
+    scalar& dMax,
+    scalar& wSum
+)
+{
+    const label N = parcels.size();
+
+    vector Umean(Zero);
+    vector Umin(vector::uniform(GREAT));
+    vector Umax(vector::uniform(-GREAT));
+    dMax = 0;
+    wSum = 0;
+
+    for (const parcelType* p : parcels)
+    {
+        const vector& U = p->U();
+        Umean += U;
+        Umin = min(Umin, U);
+        Umax = max(Umax, U);
+        dMax = max(dMax, p->d());
+        wSum += p->nParticle();
+    }
+    Umean /= N;
+
+    // The cell's parcels are in cache from the loop above
+    cMax = 0;
+    sumC = 0;
+    for (const parcelType* p : parcels)
+    {
+        const scalar c = mag(p->U() - Umean);
+        cMax = max(cMax, c);
+        sumC += c;
+    }
+
+    // |U_i - U_j| <= |U_i - Umean| + |U_j - Umean| <= 2 cMax, and
+    // |U_i - U_j|^2 <= sum over components of the squared ranges
+    gBound = min(2*cMax, mag(Umax - Umin));
+}
+
+
+template<class CloudType>
 void Foam::NoTimeCounter<CloudType>::collideCell
 (
     const UList<parcelType*>& parcels,
+    const label,
     const scalar V,
     const scalar dt,
+    parcelSums& sums,
     stepStats& stats
 )
 {
@@ -56,8 +104,8 @@ void Foam::NoTimeCounter<CloudType>::collideCell
     const label N = parcels.size();
     DSMCRandom& rnd = this->rnd();
 
-    scalar gBound, cMax, sumC, dMax, wMax, wSum;
-    this->cellBounds(parcels, gBound, cMax, sumC, dMax, wMax, wSum);
+    scalar gBound, cMax, sumC, dMax, wSum;
+    cellBounds(parcels, gBound, cMax, sumC, dMax, wSum);
 
     const scalar wMean = wSum/N;
     scalar sigmaGMax = pi*sqr(dMax)*gBound;
@@ -106,8 +154,8 @@ void Foam::NoTimeCounter<CloudType>::collideCell
             // Both partners (Eq. 9-10 for i, the reaction for j)
             HardSphereImpulse::applyToFirst(si, n, J);
             HardSphereImpulse::applyToSecond(sj, n, J);
-            this->storeSphere(si, *parcels[i]);
-            this->storeSphere(sj, *parcels[j]);
+            this->storeSphere(si, *parcels[i], sums);
+            this->storeSphere(sj, *parcels[j], sums);
 
             stats.nColl += 1;
             stats.nEvents += 2;

@@ -76,12 +76,29 @@ protected:
 
     // Protected Member Functions
 
+        //- Bounds over the parcels of a cell, from a pass over them (the
+        //  tracking pass's majorants would give a looser (sigma g)_max,
+        //  more rejected selections): gBound >= max |U_i - U_j|,
+        //  cMax = max |U_i - Umean|, sumC = sum |U_i - Umean|, dMax,
+        //  wSum = sum nParticle
+        static void cellBounds
+        (
+            const UList<parcelType*>& parcels,
+            scalar& gBound,
+            scalar& cMax,
+            scalar& sumC,
+            scalar& dMax,
+            scalar& wSum
+        );
+
         //- Collide the parcels of one cell
         virtual void collideCell
         (
             const UList<parcelType*>& parcels,
+            const label celli,
             const scalar V,
             const scalar dt,
+            parcelSums& sums,
             stepStats& stats
         );
 
