@@ -167,6 +167,9 @@ def _plan(args: argparse.Namespace, runs: list[str], work: Path, setup: dict[str
 def _print_summary(args: argparse.Namespace, record: dict[str, Any], out: Path) -> None:
     results, ratios, setup = record["runs"], record["ratios"], record["setup"]
     print(f"\nriser {args.ny}x{args.nz}, {args.parcels} parcels, dt {DT}, {args.steps} steps after {args.warmup}")
+    cpu = record["cpu"]
+    print(f"on {cpu.get('name', '?')} (family {cpu.get('family', '?')} model {cpu.get('model', '?')}), "
+          f"load average {record['loadavg_start'][0]:.2f} at the start, {record['loadavg_end'][0]:.2f} at the end")
     print("(CPU time per step; the '<run> wall' lines: wall clock, cloud = cloud.evolve())")
     print(f"{'run':10s} {'s/step':>9s} {'Mparcel-steps/s':>16s} {'cloud s/step':>13s} {'cloud %':>8s} "
           f"{'gas+rest s':>11s} {'start-up s':>11s} {'peak RSS MiB':>13s}")
@@ -237,6 +240,7 @@ def main(argv: list[str] | None = None) -> int:
     # load hits every run alike; each run's result is the repeat with the
     # median per-step time
     repeats: dict[str, list[dict]] = {run.name: [] for run in plan}
+    loadavg_start = os.getloadavg()
     for k in range(args.repeat):
         for run in plan:
             print(f"bench/riser: running {run.name} ({run.solver}, {run.ranks} rank(s), {run.parcels} parcels)"
@@ -245,7 +249,8 @@ def main(argv: list[str] | None = None) -> int:
     results = medians(repeats)
     ratios = ratios_of(results, args.repeat)
     record = {
-        "date": stamp, "host": platform.node(), "cpus": os.cpu_count(), "loadavg_start": os.getloadavg(),
+        "date": stamp, "host": platform.node(), "cpus": os.cpu_count(), "cpu": _cpu(),
+        "loadavg_start": loadavg_start, "loadavg_end": os.getloadavg(),
         "git": _git(), "size": {"ny": args.ny, "nz": args.nz, "parcels": args.parcels, "dt": DT},
         "cloud_max_co": {"dsmcParcelFoam": args.cloud_max_co or RiserParameters().cloud_max_co,
                          "MPPICFoam": args.mppic_max_co},
@@ -266,6 +271,18 @@ def main(argv: list[str] | None = None) -> int:
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
     return 0
+
+
+def _cpu() -> dict[str, str]:
+    """The processor the runs had (its model changes the ratios: the machines
+    of one kind are not all the same model): /proc/cpuinfo's first entry."""
+    keys = {"model name": "name", "cpu family": "family", "model": "model"}
+    try:
+        first = Path("/proc/cpuinfo").read_text().split("\n\n")[0]
+    except OSError:
+        return {"name": platform.processor()}
+    entries = (line.split(":", 1) for line in first.splitlines() if ":" in line)
+    return {keys[k.strip()]: v.strip() for k, v in entries if k.strip() in keys}
 
 
 def _git() -> dict[str, Any]:
