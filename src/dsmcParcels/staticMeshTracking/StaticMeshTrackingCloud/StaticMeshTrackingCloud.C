@@ -65,13 +65,20 @@ void Foam::StaticMeshTrackingCloud<CloudType>::checkParcelCount
 
 
 template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::sumParcels(parcelSums& sums) const
+void Foam::StaticMeshTrackingCloud<CloudType>::addParcels(parcelSums& sums) const
 {
     sums.reset(this->mesh().nCells(), collisionModelActive());
     for (const parcelType& p : *this)
     {
         sums.add(p);
     }
+}
+
+
+template<class CloudType>
+void Foam::StaticMeshTrackingCloud<CloudType>::sumParcels(parcelSums& sums) const
+{
+    addParcels(sums);
     checkParcelCount(sums);
     sums.reduce();
 }
@@ -146,7 +153,6 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
     // changes
     const bool collides = collisionModelActive();
     sums_.reset(this->mesh().nCells(), collides);
-    motionSums_ = false;
 
     // The cell occupancy (the collision model's parcels per cell) is
     // filled here, in the order buildCellOccupancy gives (the cloud's list
@@ -306,13 +312,13 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
 
     if (collides)
     {
-        motionSums_ = true;
+        sumsState_ = sumsState::ofMotion;
     }
     else
     {
         checkParcelCount(sums_);
         sums_.reduce();
-        sumsValid_ = true;
+        sumsState_ = sumsState::current;
     }
 
     occupancySize_ = occupancy ? this->size() : -1;
@@ -324,8 +330,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
 template<class CloudType>
 void Foam::StaticMeshTrackingCloud<CloudType>::cloudReset(StaticMeshTrackingCloud<CloudType>& c)
 {
-    sumsValid_ = false;
-    motionSums_ = false;
+    sumsState_ = sumsState::stale;
     pendingUCorrection_.clear();
     occupancySize_ = -1;
     CloudType::cloudReset(c);
@@ -352,8 +357,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     lastReorderIndex_(-1),
     reorderAfterWrite_(false),
     sums_(),
-    sumsValid_(false),
-    motionSums_(false),
+    sumsState_(sumsState::stale),
     pendingUCorrection_(),
     occupancySize_(-1)
 {
@@ -375,8 +379,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
     sums_(),
-    sumsValid_(false),
-    motionSums_(false),
+    sumsState_(sumsState::stale),
     pendingUCorrection_(),
     occupancySize_(-1)
 {}
@@ -397,8 +400,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
     sums_(),
-    sumsValid_(false),
-    motionSums_(false),
+    sumsState_(sumsState::stale),
     pendingUCorrection_(),
     occupancySize_(-1)
 {}
@@ -409,11 +411,10 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
 template<class CloudType>
 const Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::sums()
 {
-    if (!sumsValid_)
+    if (sumsState_ != sumsState::current)
     {
         sumParcels(sums_);
-        sumsValid_ = true;
-        motionSums_ = false;
+        sumsState_ = sumsState::current;
     }
     return sums_;
 }
@@ -422,18 +423,13 @@ const Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::sums()
 template<class CloudType>
 Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::collisionSums()
 {
-    if (!motionSums_)
+    if (sumsState_ != sumsState::ofMotion)
     {
         // Not taken in the tracking pass (moving mesh), or read and
         // reduced since: taken here, as that pass takes them
-        sums_.reset(this->mesh().nCells(), true);
-        for (const parcelType& p : *this)
-        {
-            sums_.add(p);
-        }
+        addParcels(sums_);
     }
-    motionSums_ = false;
-    sumsValid_ = false;
+    sumsState_ = sumsState::stale;
     return sums_;
 }
 
@@ -443,7 +439,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::endSums()
 {
     checkParcelCount(sums_);
     sums_.reduce();
-    sumsValid_ = true;
+    sumsState_ = sumsState::current;
 }
 
 
@@ -471,7 +467,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::theta() const
     );
     volScalarField& theta = ttheta.ref();
 
-    if (sumsValid_)
+    if (sumsState_ == sumsState::current)
     {
         theta.primitiveFieldRef() = sums_.cellVolume;
     }
@@ -513,8 +509,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::applyVelocityCorrection()
             p.U() += pendingUCorrection_[p.cell()];
         }
         pendingUCorrection_.clear();
-        sumsValid_ = false;
-        motionSums_ = false;
+        sumsState_ = sumsState::stale;
     }
 }
 
@@ -552,8 +547,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::motion
             << endl;
     }
 
-    sumsValid_ = false;
-    motionSums_ = false;
+    sumsState_ = sumsState::stale;
 
     if (!mesh.moving() && !mesh.changing())
     {

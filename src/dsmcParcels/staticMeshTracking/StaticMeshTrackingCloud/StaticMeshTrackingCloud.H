@@ -110,14 +110,18 @@ private:
         //- Sums over the parcels of the step
         parcelSums sums_;
 
-        //- Whether sums_ are of the parcels as they are now (reset when
-        //  the parcels move or change velocity)
-        bool sumsValid_;
+        //- What sums_ hold
+        enum class sumsState
+        {
+            stale,      //!< not the parcels as they are now
+            ofMotion,   //!< the parcels as the tracking pass left them,
+                        //   not reduced: the collision model's to correct
+            current     //!< the parcels as they are now, reduced
+        };
 
-        //- Whether sums_ are of the parcels as the tracking pass left
-        //  them, with the collision moments, not yet reduced: the
-        //  collision model's to correct and end
-        bool motionSums_;
+        //- What sums_ hold (stale when the parcels move or change
+        //  velocity)
+        sumsState sumsState_;
 
         //- Per cell: a velocity change still to be given to the parcels
         //  of the cell (empty: none); given in the next tracking pass
@@ -140,6 +144,10 @@ private:
         //- A stochastic collision model changes the parcels after the
         //  tracking (the sums then carry its moments and majorants)
         bool collisionModelActive() const;
+
+        //- Zero sums and add every parcel to them, in a pass of its own
+        //  (not reduced)
+        void addParcels(parcelSums& sums) const;
 
         //- The step's sums over the parcels as they are now, in a pass of
         //  its own (cloud totals global)
