@@ -18,13 +18,11 @@ import math
 import numpy as np
 import pytest
 
-from conftest import report
+from conftest import read_lagrangian, report
 from dsmc_common import GasSpec, finish, set_control, start, statistics, write_gas_case
 
 
 def initial_momentum(case, spec):
-    from conftest import read_lagrangian
-
     U = read_lagrangian(case, "0", "U")
     m = spec.n_particle * 1780.0 * math.pi / 6 * spec.d**3
     return m * U.sum(axis=0), m * np.linalg.norm(U, axis=1).sum()
@@ -90,8 +88,6 @@ def test_cloud_moments_after_the_collisions_are_those_of_the_parcels(tmp_path, m
     gives for the last step must be those of the parcels written at its end, to round-off.  A
     missing or wrong correction is of the size of one step's collisions: here about 1e-2 of the
     translational energy (e = 0.7) and of the rotational one (friction)."""
-    from conftest import read_lagrangian
-
     spec = GasSpec(n_parcels=4000, nu0=10.0, e=0.7, muF=0.3, spin_scale=200.0, model=model,
                    delta_t=0.005, end_time=0.05)
     case = write_gas_case(tmp_path / model, spec)
