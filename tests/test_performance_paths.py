@@ -5,7 +5,11 @@ The cloud uses the stored tet geometry automatically on a static mesh
 every track goes through particle::trackToFace) and calls the seed forces
 directly when every selected force is one, reading the gas values of a
 parcel's cell directly where they are interpolated by cell (``fastForces``,
-default on; off: ParticleForceList's virtual calls and the interpolations).  Same case, all seed forces,
+default on; off: ParticleForceList's virtual calls and the interpolations),
+and it moves the parcels and takes the step's sums and the cell occupancy
+the collisions read in one pass (``onePassMotion``, default on; off:
+OpenFOAM's Cloud::move and a pass of its own for each, the path of a
+moving mesh).  Same case, all seed forces,
 torque and DSMC collisions, parcels crossing faces and both cyclic pairs:
 the two must agree to round-off.  Parcels are also put in cell order
 (``reorderInterval``): that changes only the order of the cell sums.
@@ -47,28 +51,56 @@ def _write_exact_case(case, params: RiserParameters) -> None:
         cd["writePrecision"] = 17
 
 
-def test_fast_paths_match_general_ones(tmp_path):
-    params = RiserParameters(
-        ny=10, nz=10, parcels=3000, width=0.025, height=0.03125, end_time=float(END),
-        write_interval=float(END), delta_t=2e-4, fluctuation_velocity=0.3,
-        forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
-    )
+#: all seed forces, the torque and DSMC collisions; parcels cross faces and
+#: both cyclic pairs in its 100 steps
+FAST_PATH_CASE = RiserParameters(
+    ny=10, nz=10, parcels=3000, width=0.025, height=0.03125, end_time=float(END),
+    write_interval=float(END), delta_t=2e-4, fluctuation_velocity=0.3,
+    forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
+)
+
+
+def _run_fast_and_general(tmp_path, ranks: int):
+    """FAST_PATH_CASE run with every fast path (the defaults) and with
+    every one switched off, on ``ranks`` ranks (decomposePar's simple
+    split across y, so parcels change processor as well)."""
     fast, general = tmp_path / "fast", tmp_path / "general"
-    _write_exact_case(fast, params)
+    _write_exact_case(fast, FAST_PATH_CASE)
+    if ranks > 1:
+        run_foam(fast, "decomposePar", timeout=300)
     shutil.copytree(fast, general)
     with FoamFile(general / "constant" / "cloudProperties") as cp:
         cp["solution", "cacheTetGeometry"] = False
         cp["solution", "fastForces"] = False
+        cp["solution", "onePassMotion"] = False
 
-    a = run_foam(fast, "dsmcParcelFoam", timeout=600)
-    b = run_foam(general, "dsmcParcelFoam", timeout=600)
+    a = run_foam(fast, "dsmcParcelFoam", timeout=600, parallel=ranks)
+    b = run_foam(general, "dsmcParcelFoam", timeout=600, parallel=ranks)
     assert "stored tet geometry" in a.log and "stored tet geometry" not in b.log
     assert "forces called directly" in a.log and "through ParticleForceList" in b.log
+    assert "moved and summed in one pass" in a.log and "moved by Cloud::move" in b.log
+    return fast, general, a, b
 
+
+def _parcel_errors(fast, general) -> dict[str, float]:
+    """The written parcels of two runs, in list order: the same parcels in
+    the same cells, and the largest differences of position, U, omega."""
     xa, ca = _positions(fast, END)
     xb, cb = _positions(general, END)
-    assert len(xa) == len(xb) == params.parcels
     np.testing.assert_array_equal(read_lagrangian(fast, END, "origId"), read_lagrangian(general, END, "origId"))
+    np.testing.assert_array_equal(ca, cb)
+    errors = {"position": np.abs(xa - xb).max() / FAST_PATH_CASE.height}
+    for field in ("U", "omega"):
+        fa, fb = read_lagrangian(fast, END, field), read_lagrangian(general, END, field)
+        errors[field] = np.abs(fa - fb).max() / max(np.abs(fb).max(), 1e-300)
+    return errors
+
+
+def test_fast_paths_match_general_ones(tmp_path):
+    params = FAST_PATH_CASE
+    fast, general, a, b = _run_fast_and_general(tmp_path, ranks=1)
+    _, ca = _positions(fast, END)
+    assert len(ca) == params.parcels
     # most parcels changed cell (faces and cyclic pairs crossed): the
     # initial cells as write_riser_case drew them, parcel i has origId i
     rng = np.random.default_rng(params.seed)
@@ -76,14 +108,28 @@ def test_fast_paths_match_general_ones(tmp_path):
     c0 = params.box.cell_of(y0, z0)[read_lagrangian(fast, END, "origId").astype(int)]
     assert np.mean(ca != c0) > 0.5
 
-    np.testing.assert_array_equal(ca, cb)
-    position_error = np.abs(xa - xb).max() / params.height
-    errors = {"position": position_error}
-    for field in ("U", "omega"):
-        fa, fb = read_lagrangian(fast, END, field), read_lagrangian(general, END, field)
-        errors[field] = np.abs(fa - fb).max() / max(np.abs(fb).max(), 1e-300)
-    report("fast paths (stored tets, direct forces) vs general", max(errors.values()), a.wall_time,
+    errors = _parcel_errors(fast, general)
+    report("fast paths (stored tets, direct forces, one pass) vs general", max(errors.values()), a.wall_time,
            general_wall=b.wall_time, **errors)
+    assert max(errors.values()) < 1e-10
+
+
+def test_fast_paths_match_general_ones_on_two_ranks(tmp_path):
+    """As above, decomposed: the move loop's processor transfers (parcels
+    received are tracked on and join the list where Cloud::move appends
+    them) and the sums and cell occupancy taken in its pass, against
+    Cloud::move and the passes of their own, rank by rank."""
+    fast, general, a, b = _run_fast_and_general(tmp_path, ranks=2)
+    errors, crossed = {}, 0
+    for rank in range(2):
+        processor = f"processor{rank}"
+        for name, error in _parcel_errors(fast / processor, general / processor).items():
+            errors[name] = max(errors.get(name, 0.0), error)
+        start = set(read_lagrangian(fast / processor, "0", "origId").astype(int))
+        crossed += sum(int(i) not in start for i in read_lagrangian(fast / processor, END, "origId"))
+    assert crossed > 50, f"only {crossed} parcels changed processor: the case does not test the transfers"
+    report("fast paths vs general on 2 ranks", max(errors.values()), a.wall_time,
+           general_wall=b.wall_time, parcels_moved_between_ranks=crossed, **errors)
     assert max(errors.values()) < 1e-10
 
 

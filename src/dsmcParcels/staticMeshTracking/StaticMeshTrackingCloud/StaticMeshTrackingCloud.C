@@ -28,6 +28,21 @@ void Foam::StaticMeshTrackingCloud<CloudType>::readControls()
         dict.template getOrDefault<bool>("cacheTetGeometry", true);
     reorderInterval_ =
         dict.template getOrDefault<label>("reorderInterval", 100);
+    onePassMotion_ =
+        dict.template getOrDefault<bool>("onePassMotion", true);
+
+    if (onePassMotion_)
+    {
+        Info<< "    " << this->name() << ": on a static mesh the parcels are"
+            << " moved and summed in one pass (onePassMotion false for"
+            << " Cloud::move and a pass of its own for each sum)" << endl;
+    }
+    else
+    {
+        Info<< "    " << this->name() << ": the parcels are moved by"
+            << " Cloud::move, each sum in a pass of its own (onePassMotion"
+            << " false)" << endl;
+    }
 
     if (reorderInterval_ < 0)
     {
@@ -354,6 +369,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     cacheTetGeometry_(true),
     tracker_(),
     reorderInterval_(100),
+    onePassMotion_(true),
     lastReorderIndex_(-1),
     reorderAfterWrite_(false),
     sums_(),
@@ -376,6 +392,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     cacheTetGeometry_(c.cacheTetGeometry_),
     tracker_(),
     reorderInterval_(c.reorderInterval_),
+    onePassMotion_(c.onePassMotion_),
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
     sums_(),
@@ -397,6 +414,7 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
     cacheTetGeometry_(c.cacheTetGeometry_),
     tracker_(),
     reorderInterval_(c.reorderInterval_),
+    onePassMotion_(c.onePassMotion_),
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
     sums_(),
@@ -549,10 +567,12 @@ void Foam::StaticMeshTrackingCloud<CloudType>::motion
 
     sumsState_ = sumsState::stale;
 
-    if (!mesh.moving() && !mesh.changing())
-    {
-        reorderIfDue();
+    // In both paths, so that switching onePassMotion leaves the list
+    // order, and so the pairs a collision model draws, as they are
+    reorderIfDue();
 
+    if (onePassMotion_ && !mesh.moving() && !mesh.changing())
+    {
         // KinematicCloud::motion with moveParcels for Cloud::move
         td.part() = parcelType::trackingData::tpLinearTrack;
         moveParcels(cloud, td, this->solution().trackTime());

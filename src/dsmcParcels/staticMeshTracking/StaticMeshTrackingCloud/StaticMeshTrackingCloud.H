@@ -41,8 +41,10 @@ Description
       - holds per-cell velocity changes for the parcels and gives them in
         the next tracking pass rather than in a pass of their own.
 
-    On a moving mesh it is KinematicCloud::motion.  The physics (forces,
-    torque, collisions) is in the layers and submodels that use it.
+    On a moving mesh, or with the keyword onePassMotion false, it is
+    KinematicCloud::motion (the parcels still reordered), with the sums
+    taken in one pass when first asked for.  The physics (forces, torque,
+    collisions) is in the layers and submodels that use it.
 
 SourceFiles
     StaticMeshTrackingCloudI.H
@@ -100,6 +102,12 @@ private:
         //- Put the parcels in cell order every this many time steps
         //  (keyword reorderInterval, default 100; 0: never)
         label reorderInterval_;
+
+        //- Move the parcels with moveParcels and take the step's sums and
+        //  the cell occupancy in its pass (keyword onePassMotion, default
+        //  true; false: KinematicCloud::motion, i.e. Cloud::move, and a
+        //  pass of its own for each, as on a moving mesh)
+        bool onePassMotion_;
 
         //- Time index of the last reordering (-1: none yet)
         label lastReorderIndex_;
