@@ -20,10 +20,12 @@ collisions of testing every draw.
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import shutil
 
 import numpy as np
+import pytest
 from foamlib import FoamFile
 
 from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
@@ -60,12 +62,13 @@ FAST_PATH_CASE = RiserParameters(
 )
 
 
-def _run_fast_and_general(tmp_path, ranks: int):
-    """FAST_PATH_CASE run with every fast path (the defaults) and with
-    every one switched off, on ``ranks`` ranks (decomposePar's simple
-    split across y, so parcels change processor as well)."""
+def _run_fast_and_general(tmp_path, ranks: int, collision_model: str = "modifiedNanbu"):
+    """FAST_PATH_CASE (with ``collision_model``) run with every fast path
+    (the defaults) and with every one switched off, on ``ranks`` ranks
+    (decomposePar's simple split across y, so parcels change processor as
+    well)."""
     fast, general = tmp_path / "fast", tmp_path / "general"
-    _write_exact_case(fast, FAST_PATH_CASE)
+    _write_exact_case(fast, dataclasses.replace(FAST_PATH_CASE, collision_model=collision_model))
     if ranks > 1:
         run_foam(fast, "decomposePar", timeout=300)
     shutil.copytree(fast, general)
@@ -79,6 +82,7 @@ def _run_fast_and_general(tmp_path, ranks: int):
     assert "stored tet geometry" in a.log and "stored tet geometry" not in b.log
     assert "forces called directly" in a.log and "through ParticleForceList" in b.log
     assert "moved and summed in one pass" in a.log and "moved by Cloud::move" in b.log
+    assert all(f"Selecting stochastic collision model {collision_model}" in run.log for run in (a, b))
     return fast, general, a, b
 
 
@@ -96,9 +100,10 @@ def _parcel_errors(fast, general) -> dict[str, float]:
     return errors
 
 
-def test_fast_paths_match_general_ones(tmp_path):
+@pytest.mark.parametrize("collision_model", ["modifiedNanbu", "noTimeCounter"])
+def test_fast_paths_match_general_ones(tmp_path, collision_model):
     params = FAST_PATH_CASE
-    fast, general, a, b = _run_fast_and_general(tmp_path, ranks=1)
+    fast, general, a, b = _run_fast_and_general(tmp_path, ranks=1, collision_model=collision_model)
     _, ca = _positions(fast, END)
     assert len(ca) == params.parcels
     # most parcels changed cell (faces and cyclic pairs crossed): the
@@ -109,7 +114,8 @@ def test_fast_paths_match_general_ones(tmp_path):
     assert np.mean(ca != c0) > 0.5
 
     errors = _parcel_errors(fast, general)
-    report("fast paths (stored tets, direct forces, one pass) vs general", max(errors.values()), a.wall_time,
+    report(f"fast paths (stored tets, direct forces, one pass) vs general, {collision_model}", max(errors.values()),
+           a.wall_time,
            general_wall=b.wall_time, **errors)
     assert max(errors.values()) < 1e-10
 
