@@ -43,34 +43,19 @@ Foam::NoTimeCounter<CloudType>::NoTimeCounter
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::NoTimeCounter<CloudType>::cellBounds
+void Foam::NoTimeCounter<CloudType>::velocitySpread
 (
     const UList<parcelType*>& parcels,
-    scalar& gBound,
     scalar& cMax,
-    scalar& sumC,
-    scalar& dMax,
-    scalar& wSum
+    scalar& sumC
 )
 {
-    const label N = parcels.size();
-
     vector Umean(Zero);
-    vector Umin(vector::uniform(GREAT));
-    vector Umax(vector::uniform(-GREAT));
-    dMax = 0;
-    wSum = 0;
-
     for (const parcelType* p : parcels)
     {
-        const vector& U = p->U();
-        Umean += U;
-        Umin = min(Umin, U);
-        Umax = max(Umax, U);
-        dMax = max(dMax, p->d());
-        wSum += p->nParticle();
+        Umean += p->U();
     }
-    Umean /= N;
+    Umean /= parcels.size();
 
     // The cell's parcels are in cache from the loop above
     cMax = 0;
@@ -81,10 +66,6 @@ void Foam::NoTimeCounter<CloudType>::cellBounds
         cMax = max(cMax, c);
         sumC += c;
     }
-
-    // |U_i - U_j| <= |U_i - Umean| + |U_j - Umean| <= 2 cMax, and
-    // |U_i - U_j|^2 <= sum over components of the squared ranges
-    gBound = min(2*cMax, mag(Umax - Umin));
 }
 
 
@@ -92,7 +73,7 @@ template<class CloudType>
 void Foam::NoTimeCounter<CloudType>::collideCell
 (
     const UList<parcelType*>& parcels,
-    const label,
+    const label celli,
     const scalar V,
     const scalar dt,
     parcelSums& sums,
@@ -104,10 +85,17 @@ void Foam::NoTimeCounter<CloudType>::collideCell
     const label N = parcels.size();
     DSMCRandom& rnd = this->rnd();
 
-    scalar gBound, cMax, sumC, dMax, wSum;
-    cellBounds(parcels, gBound, cMax, sumC, dMax, wSum);
+    // The cell's velocity range, largest diameter and nParticle sum are in
+    // the step's sums of the tracking pass (no parcel of the cell has
+    // changed since).  |U_i - U_j| <= |U_i - Umean| + |U_j - Umean|
+    // <= 2 cMax, and <= |range of U|: the tighter of the two
+    scalar cMax, sumC;
+    velocitySpread(parcels, cMax, sumC);
+    const scalar gBound =
+        min(2*cMax, mag(sums.cellUMax[celli] - sums.cellUMin[celli]));
+    const scalar dMax = sums.cellDMax[celli];
 
-    const scalar wMean = wSum/N;
+    const scalar wMean = sums.cellParticles[celli]/N;
     scalar sigmaGMax = pi*sqr(dMax)*gBound;
 
     // Diagnostics with the same meaning as for modifiedNanbu

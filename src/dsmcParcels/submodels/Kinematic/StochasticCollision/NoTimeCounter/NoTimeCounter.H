@@ -76,19 +76,15 @@ protected:
 
     // Protected Member Functions
 
-        //- Bounds over the parcels of a cell, from a pass over them (the
-        //  tracking pass's majorants would give a looser (sigma g)_max,
-        //  more rejected selections): gBound >= max |U_i - U_j|,
-        //  cMax = max |U_i - Umean|, sumC = sum |U_i - Umean|, dMax,
-        //  wSum = sum nParticle
-        static void cellBounds
+        //- The spread of the velocities of a cell's parcels about their
+        //  mean, cMax = max |U_i - Umean| and sumC = sum |U_i - Umean|:
+        //  2 cMax bounds |U_i - U_j| where it is tighter than the range
+        //  of the tracking pass's majorants (fewer rejected selections)
+        static void velocitySpread
         (
             const UList<parcelType*>& parcels,
-            scalar& gBound,
             scalar& cMax,
-            scalar& sumC,
-            scalar& dMax,
-            scalar& wSum
+            scalar& sumC
         );
 
         //- Collide the parcels of one cell
