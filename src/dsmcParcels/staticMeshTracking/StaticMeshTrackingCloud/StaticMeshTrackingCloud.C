@@ -443,8 +443,8 @@ Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::collisionSums()
 {
     if (sumsState_ != sumsState::ofMotion)
     {
-        // Not taken in the tracking pass (moving mesh), or read and
-        // reduced since: taken here, as that pass takes them
+        // Not taken in the tracking pass (moving mesh, onePassMotion
+        // false), or read and reduced since: taken here, as it takes them
         addParcels(sums_);
     }
     sumsState_ = sumsState::stale;
