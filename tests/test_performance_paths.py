@@ -1,21 +1,22 @@
-"""The fast paths of the cloud (issue 7) against the general ones.
+"""The fast paths of the cloud against OpenFOAM's general ones.
 
-The cloud uses the stored tet geometry automatically on a static mesh
-(``cacheTetGeometry`` in the cloud's solution dictionary, default on; off:
-every track goes through particle::trackToFace) and calls the seed forces
-directly when every selected force is one, reading the gas values of a
-parcel's cell directly where they are interpolated by cell (``fastForces``,
-default on; off: ParticleForceList's virtual calls and the interpolations),
-and it moves the parcels and takes the step's sums and the cell occupancy
-the collisions read in one pass (``onePassMotion``, default on; off:
-OpenFOAM's Cloud::move and a pass of its own for each, the path of a
-moving mesh).  Same case, all seed forces,
-torque and DSMC collisions, parcels crossing faces and both cyclic pairs:
-the two must agree to round-off.  Parcels are also put in cell order
-(``reorderInterval``): that changes only the order of the cell sums.
-Modified Nanbu skips the partner of a draw that cannot collide
-(``skipDrawsAboveBound`` in its coefficients, default on): bitwise the
-collisions of testing every draw.
+By default the cloud takes its fast paths: on a static mesh it moves the
+parcels in one pass, giving each its start-of-step change (the last step's
+drag-momentum return) just before its move and adding it to the sums the
+layers register (the cloud's, the DSMC stage's) just after, while it also
+fills the cell occupancy the collisions read; it tracks with the stored tet
+geometry; it calls this library's forces directly and reads the gas values
+of a parcel's cell directly where they are interpolated by cell.
+``generalPaths true`` in the cloud's solution dictionary takes OpenFOAM's
+paths instead: Cloud::move with a pass of its own for the change and for
+the sums (the path of a moving mesh), particle::trackToFace everywhere,
+ParticleForceList's virtual calls and the interpolations.  Same case, all
+of Tanaka et al.'s forces, torque and DSMC collisions, parcels crossing
+faces and both cyclic pairs: the two must agree to round-off.  Parcels are
+also put in cell order (``reorderInterval``): that changes only the order
+of the cell sums.  Modified Nanbu skips the partner of a draw that cannot
+collide (``skipDrawsAboveBound`` in its coefficients, default on): bitwise
+the collisions of testing every draw.
 """
 
 from __future__ import annotations
@@ -53,8 +54,8 @@ def _write_exact_case(case, params: RiserParameters) -> None:
         cd["writePrecision"] = 17
 
 
-#: all seed forces, the torque and DSMC collisions; parcels cross faces and
-#: both cyclic pairs in its 100 steps
+#: all of Tanaka et al.'s forces, the torque and DSMC collisions; parcels
+#: cross faces and both cyclic pairs in its 100 steps
 FAST_PATH_CASE = RiserParameters(
     ny=10, nz=10, parcels=3000, width=0.025, height=0.03125, end_time=float(END),
     write_interval=float(END), delta_t=2e-4, fluctuation_velocity=0.3,
@@ -63,19 +64,16 @@ FAST_PATH_CASE = RiserParameters(
 
 
 def _run_fast_and_general(tmp_path, ranks: int, collision_model: str = "modifiedNanbu"):
-    """FAST_PATH_CASE (with ``collision_model``) run with every fast path
-    (the defaults) and with every one switched off, on ``ranks`` ranks
-    (decomposePar's simple split across y, so parcels change processor as
-    well)."""
+    """FAST_PATH_CASE (with ``collision_model``) run on the fast paths (the
+    default) and on the general ones, on ``ranks`` ranks (decomposePar's
+    simple split across y, so parcels change processor as well)."""
     fast, general = tmp_path / "fast", tmp_path / "general"
     _write_exact_case(fast, dataclasses.replace(FAST_PATH_CASE, collision_model=collision_model))
     if ranks > 1:
         run_foam(fast, "decomposePar", timeout=300)
     shutil.copytree(fast, general)
     with FoamFile(general / "constant" / "cloudProperties") as cp:
-        cp["solution", "cacheTetGeometry"] = False
-        cp["solution", "fastForces"] = False
-        cp["solution", "onePassMotion"] = False
+        cp["solution", "generalPaths"] = True
 
     a = run_foam(fast, "dsmcParcelFoam", timeout=600, parallel=ranks)
     b = run_foam(general, "dsmcParcelFoam", timeout=600, parallel=ranks)
@@ -184,7 +182,7 @@ def test_parcel_reordering_changes_only_round_off(tmp_path):
     """Parcels put in cell order (list and memory) every step, every 100
     steps (default) or never: the same parcels end in the same cells with
     the same state to round-off (only the order of the cell sums differs).
-    All seed forces and the torque, no collisions (their pairing follows
+    All of Tanaka et al.'s forces and the torque, no collisions (their pairing follows
     the list order, so they would differ statistically, not at round-off).
     """
     params = RiserParameters(
@@ -221,3 +219,4 @@ def test_parcel_reordering_changes_only_round_off(tmp_path):
         report(f"reordering {name} vs never", max(errors.values()), runs[name].wall_time,
                never_wall=runs["never"].wall_time, **errors)
         assert max(errors.values()) < 1e-10
+

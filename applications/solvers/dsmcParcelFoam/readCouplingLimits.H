@@ -14,7 +14,7 @@ License
     License in the LICENSE file.
 \*---------------------------------------------------------------------------*/
 
-// Limits of the coupling (issue 16).
+// Limits of the coupling.
 //
 // A coupling that diverges stops the run with a message, never
 // NaN or runaway values in a written field.  The limit on the largest gas
@@ -46,6 +46,6 @@ const scalar weightGradient =
     mag(g.value())
    *(
         1
-      + cloud.sums().mass/(rhoGas.value()*gSum(mesh.V().field()))
+      + cloud.parcelMass()/(rhoGas.value()*gSum(mesh.V().field()))
       - gSum(alphap.primitiveField()*mesh.V().field())/gSum(mesh.V().field())
     );

@@ -18,12 +18,7 @@ License
 // momentum the gas took implicitly (SpinningCloud::returnDragMomentum), at
 // its next tracking pass or now when the parcels are written this step.
 // The parcels' mass and momentum after it, for writeRiserStatistics.H: the
-// step's sums plus the momentum given.
-scalar parcelMass = 0;
-vector parcelMomentum(Zero);
-{
-    const parcelSums& sums = cloud.sums();
-    parcelMass = sums.mass;
-    parcelMomentum = sums.momentum;
-}
+// cloud's totals plus the momentum given.
+const scalar parcelMass = cloud.parcelMass();
+vector parcelMomentum = cloud.parcelMomentum();
 parcelMomentum += cloud.returnDragMomentum(Uc);

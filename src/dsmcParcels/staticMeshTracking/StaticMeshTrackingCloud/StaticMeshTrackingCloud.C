@@ -24,24 +24,34 @@ void Foam::StaticMeshTrackingCloud<CloudType>::readControls()
 {
     const dictionary& dict = this->solution().dict();
 
-    cacheTetGeometry_ =
-        dict.template getOrDefault<bool>("cacheTetGeometry", true);
+    // The three switches that generalPaths replaces: a case that still
+    // sets one would otherwise take the fast paths without a word
+    for (const word key : {"cacheTetGeometry", "fastForces", "onePassMotion"})
+    {
+        if (dict.found(key))
+        {
+            FatalIOErrorInFunction(dict)
+                << "keyword " << key << " is no longer read: generalPaths"
+                << " true takes all of OpenFOAM's general paths, false"
+                << " (default) all of the fast ones" << exit(FatalIOError);
+        }
+    }
+
+    generalPaths_ = dict.template getOrDefault<bool>("generalPaths", false);
     reorderInterval_ =
         dict.template getOrDefault<label>("reorderInterval", 100);
-    onePassMotion_ =
-        dict.template getOrDefault<bool>("onePassMotion", true);
 
-    if (onePassMotion_)
+    if (generalPaths_)
     {
-        Info<< "    " << this->name() << ": on a static mesh the parcels are"
-            << " moved and summed in one pass (onePassMotion false for"
-            << " Cloud::move and a pass of its own for each sum)" << endl;
+        Info<< "    " << this->name() << ": OpenFOAM's general paths"
+            << " (generalPaths true): the parcels are moved by Cloud::move,"
+            << " each sum in a pass of its own" << endl;
     }
     else
     {
-        Info<< "    " << this->name() << ": the parcels are moved by"
-            << " Cloud::move, each sum in a pass of its own (onePassMotion"
-            << " false)" << endl;
+        Info<< "    " << this->name() << ": on a static mesh the parcels are"
+            << " moved and summed in one pass (generalPaths true for"
+            << " OpenFOAM's paths)" << endl;
     }
 
     if (reorderInterval_ < 0)
@@ -55,47 +65,17 @@ void Foam::StaticMeshTrackingCloud<CloudType>::readControls()
 
 
 template<class CloudType>
-bool Foam::StaticMeshTrackingCloud<CloudType>::collisionModelActive() const
+void Foam::StaticMeshTrackingCloud<CloudType>::checkParcelCount() const
 {
-    return this->stochasticCollision().active();
-}
-
-
-template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::checkParcelCount
-(
-    const parcelSums& sums
-) const
-{
-    if (sums.nParcels != this->size())
+    if (pass_.nAdded() != this->size())
     {
         FatalErrorInFunction
             << "Cloud " << this->name() << " on processor "
             << Pstream::myProcNo() << " counts " << this->size()
-            << " parcels but " << sums.nParcels << " are linked in its"
+            << " parcels but " << pass_.nAdded() << " are linked in its"
             << " list: the parcel list is broken, stopping before the"
             << " parcels are written" << exit(FatalError);
     }
-}
-
-
-template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::addParcels(parcelSums& sums) const
-{
-    sums.reset(this->mesh().nCells(), collisionModelActive());
-    for (const parcelType& p : *this)
-    {
-        sums.add(p);
-    }
-}
-
-
-template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::sumParcels(parcelSums& sums) const
-{
-    addParcels(sums);
-    checkParcelCount(sums);
-    sums.reduce();
 }
 
 
@@ -128,7 +108,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::reorderIfDue()
 
 template<class CloudType>
 template<class TrackCloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
+void Foam::StaticMeshTrackingCloud<CloudType>::moveInOnePass
 (
     TrackCloudType& cloud,
     typename parcelType::trackingData& td,
@@ -156,25 +136,13 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
     IDLList<parcelType> received;
     bool firstPass = true;
 
-    // The pending velocity correction is given in the first pass, before
-    // each parcel moves out of its cell
-    const vectorField pendingU(std::move(pendingUCorrection_));
-    pendingUCorrection_.clear();
+    pass_.begin(this->mesh().nCells());
 
-    // The step's sums are taken here, each parcel after its move.  Nothing
-    // changes the parcels after the tracking but a collision model: with
-    // one, the sums carry its moments and majorants, it reads the cell
-    // occupancy filled here, and it corrects the sums for the parcels it
-    // changes
-    const bool collides = collisionModelActive();
-    sums_.reset(this->mesh().nCells(), collides);
-
-    // The cell occupancy (the collision model's parcels per cell) is
-    // filled here, in the order buildCellOccupancy gives (the cloud's list
-    // order: parcels kept in the first pass, then the received ones as
-    // they are appended), instead of in a pass of its own after the motion
+    // The cell occupancy is filled in the order buildCellOccupancy gives
+    // (the cloud's list order: parcels kept in the first pass, then the
+    // received ones as they are appended)
     List<DynamicList<parcelType*>>* occupancy = nullptr;
-    if (collides)
+    if (this->stochasticCollision().active())
     {
         occupancy = &this->cellOccupancy();
         for (DynamicList<parcelType*>& cellParcels : *occupancy)
@@ -202,10 +170,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
             if (firstPass)
             {
                 p.stepFraction() = 0;
-                if (pendingU.size())
-                {
-                    p.U() += pendingU[p.cell()];
-                }
+                pass_.startStep(p);
             }
 
             const bool keepParticle = p.move(cloud, td, trackTime);
@@ -214,7 +179,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
             {
                 if (!td.switchProcessor)
                 {
-                    sums_.add(p);
+                    pass_.add(p);
                     if (occupancy)
                     {
                         (*occupancy)[p.cell()].append(&p);
@@ -325,30 +290,39 @@ void Foam::StaticMeshTrackingCloud<CloudType>::moveParcels
         }
     }
 
-    if (collides)
-    {
-        sumsState_ = sumsState::ofMotion;
-    }
-    else
-    {
-        checkParcelCount(sums_);
-        sums_.reduce();
-        sumsState_ = sumsState::current;
-    }
+    pass_.end();
+    checkParcelCount();
 
     occupancySize_ = occupancy ? this->size() : -1;
+}
+
+
+template<class CloudType>
+template<class TrackCloudType>
+void Foam::StaticMeshTrackingCloud<CloudType>::moveByCloudMove
+(
+    TrackCloudType& cloud,
+    typename parcelType::trackingData& td
+)
+{
+    occupancySize_ = -1;
+    pass_.giveChanges(*this);
+    CloudType::motion(cloud, td);
+    sumParcels();
 }
 
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::cloudReset(StaticMeshTrackingCloud<CloudType>& c)
+void Foam::StaticMeshTrackingCloud<CloudType>::cloudReset
+(
+    StaticMeshTrackingCloud<CloudType>& c
+)
 {
-    sumsState_ = sumsState::stale;
-    pendingUCorrection_.clear();
     occupancySize_ = -1;
     CloudType::cloudReset(c);
+    sumParcels();
 }
 
 
@@ -366,15 +340,12 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
 )
 :
     CloudType(cloudName, rho, U, mu, g, readFields),
-    cacheTetGeometry_(true),
+    generalPaths_(false),
     tracker_(),
     reorderInterval_(100),
-    onePassMotion_(true),
     lastReorderIndex_(-1),
     reorderAfterWrite_(false),
-    sums_(),
-    sumsState_(sumsState::stale),
-    pendingUCorrection_(),
+    pass_(trackingPass<parcelType>::New(*this)),
     occupancySize_(-1)
 {
     readControls();
@@ -389,15 +360,12 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
 )
 :
     CloudType(c, name),
-    cacheTetGeometry_(c.cacheTetGeometry_),
+    generalPaths_(c.generalPaths_),
     tracker_(),
     reorderInterval_(c.reorderInterval_),
-    onePassMotion_(c.onePassMotion_),
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
-    sums_(),
-    sumsState_(sumsState::stale),
-    pendingUCorrection_(),
+    pass_(trackingPass<parcelType>::New(*this)),
     occupancySize_(-1)
 {}
 
@@ -411,15 +379,12 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
 )
 :
     CloudType(mesh, name, c),
-    cacheTetGeometry_(c.cacheTetGeometry_),
+    generalPaths_(c.generalPaths_),
     tracker_(),
     reorderInterval_(c.reorderInterval_),
-    onePassMotion_(c.onePassMotion_),
     lastReorderIndex_(c.lastReorderIndex_),
     reorderAfterWrite_(c.reorderAfterWrite_),
-    sums_(),
-    sumsState_(sumsState::stale),
-    pendingUCorrection_(),
+    pass_(trackingPass<parcelType>::New(*this)),
     occupancySize_(-1)
 {}
 
@@ -427,122 +392,19 @@ Foam::StaticMeshTrackingCloud<CloudType>::StaticMeshTrackingCloud
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-const Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::sums()
+void Foam::StaticMeshTrackingCloud<CloudType>::sumParcels()
 {
-    if (sumsState_ != sumsState::current)
-    {
-        sumParcels(sums_);
-        sumsState_ = sumsState::current;
-    }
-    return sums_;
+    pass_.sum(*this, this->mesh().nCells());
+    checkParcelCount();
 }
 
 
 template<class CloudType>
-Foam::parcelSums& Foam::StaticMeshTrackingCloud<CloudType>::collisionSums()
+void Foam::StaticMeshTrackingCloud<CloudType>::giveChangesNow()
 {
-    if (sumsState_ != sumsState::ofMotion)
+    if (pass_.giveChanges(*this))
     {
-        // Not taken in the tracking pass (moving mesh, onePassMotion
-        // false), or read and reduced since: taken here, as it takes them
-        addParcels(sums_);
-    }
-    sumsState_ = sumsState::stale;
-    return sums_;
-}
-
-
-template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::endSums()
-{
-    checkParcelCount(sums_);
-    sums_.reduce();
-    sumsState_ = sumsState::current;
-}
-
-
-template<class CloudType>
-const Foam::tmp<Foam::volScalarField>
-Foam::StaticMeshTrackingCloud<CloudType>::theta() const
-{
-    tmp<volScalarField> ttheta
-    (
-        new volScalarField
-        (
-            IOobject
-            (
-                this->name() + ":theta",
-                this->db().time().timeName(),
-                this->db(),
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            this->mesh(),
-            dimensionedScalar(dimless, Zero),
-            extrapolatedCalculatedFvPatchScalarField::typeName
-        )
-    );
-    volScalarField& theta = ttheta.ref();
-
-    if (sumsState_ == sumsState::current)
-    {
-        theta.primitiveFieldRef() = sums_.cellVolume;
-    }
-    else
-    {
-        parcelSums sums;
-        sumParcels(sums);
-        theta.primitiveFieldRef() = sums.cellVolume;
-    }
-
-    theta.primitiveFieldRef() /= this->mesh().V();
-    theta.correctBoundaryConditions();
-
-    return ttheta;
-}
-
-
-template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::correctVelocities(const vectorField& dUp)
-{
-    if (pendingUCorrection_.empty())
-    {
-        pendingUCorrection_ = dUp;
-    }
-    else
-    {
-        pendingUCorrection_ += dUp;
-    }
-}
-
-
-template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::applyVelocityCorrection()
-{
-    if (pendingUCorrection_.size())
-    {
-        for (parcelType& p : *this)
-        {
-            p.U() += pendingUCorrection_[p.cell()];
-        }
-        pendingUCorrection_.clear();
-        sumsState_ = sumsState::stale;
-    }
-}
-
-
-template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::applyVelocityCorrectionBeforeInjection()
-{
-    bool injecting = this->surfaceFilm().active();
-    forAll(this->injectors(), i)
-    {
-        injecting = injecting || this->injectors()[i].active();
-    }
-    if (injecting)
-    {
-        applyVelocityCorrection();
+        sumParcels();
     }
 }
 
@@ -557,25 +419,22 @@ void Foam::StaticMeshTrackingCloud<CloudType>::motion
 {
     const polyMesh& mesh = this->mesh();
 
-    if (tracker_.update(mesh, cacheTetGeometry_))
+    if (tracker_.update(mesh, generalPaths_))
     {
         Info<< "    " << this->name() << ": tracking inside tets with the"
             << " stored tet geometry (" << tracker_.bytes()/1048576.0
-            << " MiB; cacheTetGeometry false to use the general path only)"
-            << endl;
+            << " MiB)" << endl;
     }
 
-    sumsState_ = sumsState::stale;
-
-    // In both paths, so that switching onePassMotion leaves the list
-    // order, and so the pairs a collision model draws, as they are
+    // In both paths, so that the general path leaves the list order, and
+    // so the pairs a collision model draws, as they are
     reorderIfDue();
 
-    if (onePassMotion_ && !mesh.moving() && !mesh.changing())
+    if (!generalPaths_ && !mesh.moving() && !mesh.changing())
     {
-        // KinematicCloud::motion with moveParcels for Cloud::move
+        // KinematicCloud::motion with moveInOnePass for Cloud::move
         td.part() = parcelType::trackingData::tpLinearTrack;
-        moveParcels(cloud, td, this->solution().trackTime());
+        moveInOnePass(cloud, td, this->solution().trackTime());
         if (occupancySize_ < 0)
         {
             this->updateCellOccupancy();
@@ -583,9 +442,7 @@ void Foam::StaticMeshTrackingCloud<CloudType>::motion
     }
     else
     {
-        occupancySize_ = -1;
-        applyVelocityCorrection();
-        CloudType::motion(cloud, td);
+        moveByCloudMove(cloud, td);
     }
 }
 
@@ -621,35 +478,6 @@ void Foam::StaticMeshTrackingCloud<CloudType>::writeFields() const
 {
     CloudType::writeFields();
     reorderAfterWrite_ = true;
-}
-
-
-template<class CloudType>
-void Foam::StaticMeshTrackingCloud<CloudType>::info()
-{
-    // KinematicCloud::info with its sums over the parcels taken in the
-    // tracking pass or in one pass here
-    const parcelSums& sums = this->sums();
-    const scalar massInSystem = sums.mass;
-    const vector& linearMomentum = sums.momentum;
-    const scalar totalParticlePerParcel = sums.nParticle;
-    const scalar linearKineticEnergy = sums.kineticEnergy;
-
-    const label nTotParcel = returnReduce(this->size(), sumOp<label>());
-    const scalar particlePerParcel =
-        nTotParcel ? totalParticlePerParcel/nTotParcel : 0;
-
-    Info<< "Cloud: " << this->name() << nl
-        << "    Current number of parcels       = " << nTotParcel << nl
-        << "    Current mass in system          = " << massInSystem << nl
-        << "    Linear momentum                 = " << linearMomentum << nl
-        << "   |Linear momentum|                = " << mag(linearMomentum) << nl
-        << "    Linear kinetic energy           = " << linearKineticEnergy << nl
-        << "    Average particle per parcel     = " << particlePerParcel << nl;
-
-    this->injectors().info(Info);
-    this->surfaceFilm().info(Info);
-    this->patchInteraction().info(Info);
 }
 
 

@@ -17,34 +17,42 @@ Class
     Foam::StaticMeshTrackingCloud
 
 Description
-    The tracking layer of a kinematic cloud: how its parcels are moved and
-    summed, not what moves them.  On a static mesh it
+    The tracking layer of a kinematic cloud: how its parcels are moved, not
+    what moves them.  Each step it
 
-      - moves the parcels with moveParcels, Cloud::move (v1912) with the same
-        result in fewer passes over the parcels;
-      - gives the parcels the stored tet geometry through a
-        staticMeshTracker (solution dictionary keyword cacheTetGeometry,
-        default true);
       - puts the parcels in cell order, list and memory
-        (reorderParcelsByCell; keyword reorderInterval, default 100 time
-        steps, 0: never);
-      - takes the step's sums over the parcels (parcelSums) in the tracking
-        pass, where each parcel is in cache after its move; a collision
-        model corrects them for the parcels it changes after that
-        (collisionSums/endSums).  Where the tracking pass took none
-        (moving mesh) they are taken in one pass when first asked for.
-        They serve the cloud, the solver and the submodels
-        (parcelSumsProvider);
-      - with a stochastic collision model, fills the cell occupancy
-        (KinematicCloud::cellOccupancy, the parcels of each cell) in the
-        tracking pass rather than in passes of its own;
-      - holds per-cell velocity changes for the parcels and gives them in
-        the next tracking pass rather than in a pass of their own.
+        (reorderParcelsByCell; solution keyword reorderInterval, default
+        100 time steps, 0: never);
+      - moves them in one pass (trackingPass): each parcel's step fraction
+        is reset and the registered start-of-step changes are given to it
+        just before its move, and it is added to the registered
+        accumulators just after, while it is in cache;
+      - fills the cell occupancy (KinematicCloud::cellOccupancy, the
+        parcels of each cell) in that pass where a stochastic collision
+        model, which reads it after the motion, is active;
+      - tracks the parcels with a staticMeshTracker: the stored tet
+        geometry on a static mesh.
 
-    On a moving mesh, or with the keyword onePassMotion false, it is
-    KinematicCloud::motion (the parcels still reordered), with the sums
-    taken in one pass when first asked for.  The physics (forces, torque,
-    collisions) is in the layers and submodels that use it.
+    The layers above register their sums and changes with the pass; it
+    knows nothing of them, nor of the physics that moves the parcels.
+
+    The general path (solution keyword generalPaths true, and always on a
+    moving mesh) is OpenFOAM's: KinematicCloud::motion, i.e. Cloud::move,
+    with the start-of-step changes and the accumulators each in a pass of
+    their own, and particle::trackToFace without stored geometry.  It is
+    the reference that tests/test_performance_paths.py holds the fast path
+    to, bitwise; the layers above read generalPaths() to take their own
+    general paths with it.
+
+    Usage, in the cloud's solution dictionary:
+    \verbatim
+    solution
+    {
+        ...
+        generalPaths    false;  // optional: true for OpenFOAM's paths
+        reorderInterval 100;    // optional: time steps, 0 never
+    }
+    \endverbatim
 
 SourceFiles
     StaticMeshTrackingCloudI.H
@@ -58,8 +66,7 @@ SourceFiles
 #include "volFieldsFwd.H"
 #include "staticMeshTracker.H"
 #include "reorderParcelsByCell.H"
-#include "parcelSums.H"
-#include "parcelSumsProvider.H"
+#include "trackingPass.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -73,8 +80,7 @@ namespace Foam
 template<class CloudType>
 class StaticMeshTrackingCloud
 :
-    public CloudType,
-    public parcelSumsProvider
+    public CloudType
 {
 public:
 
@@ -91,10 +97,9 @@ private:
 
     // Private data
 
-        //- Use the stored tet geometry on static meshes (solution
-        //  dictionary keyword cacheTetGeometry, default true; false gives
-        //  the general particle::trackToFace everywhere)
-        bool cacheTetGeometry_;
+        //- OpenFOAM's general paths everywhere (solution dictionary keyword
+        //  generalPaths, default false)
+        bool generalPaths_;
 
         //- Position and track to face for the parcels' move loop
         staticMeshTracker tracker_;
@@ -103,37 +108,15 @@ private:
         //  (keyword reorderInterval, default 100; 0: never)
         label reorderInterval_;
 
-        //- Move the parcels with moveParcels and take the step's sums and
-        //  the cell occupancy in its pass (keyword onePassMotion, default
-        //  true; false: KinematicCloud::motion, i.e. Cloud::move, and a
-        //  pass of its own for each, as on a moving mesh)
-        bool onePassMotion_;
-
         //- Time index of the last reordering (-1: none yet)
         label lastReorderIndex_;
 
         //- The cloud was written since the last reordering
         mutable bool reorderAfterWrite_;
 
-        //- Sums over the parcels of the step
-        parcelSums sums_;
-
-        //- What sums_ hold
-        enum class sumsState
-        {
-            stale,      //!< not the parcels as they are now
-            ofMotion,   //!< the parcels as the tracking pass left them,
-                        //   not reduced: the collision model's to correct
-            current     //!< the parcels as they are now, reduced
-        };
-
-        //- What sums_ hold (stale when the parcels move or change
-        //  velocity)
-        sumsState sumsState_;
-
-        //- Per cell: a velocity change still to be given to the parcels
-        //  of the cell (empty: none); given in the next tracking pass
-        vectorField pendingUCorrection_;
+        //- What the layers above register for the pass (an object of the
+        //  cloud's registry)
+        trackingPass<parcelType>& pass_;
 
         //- The number of parcels when the tracking pass last filled the
         //  cell occupancy (-1: it did not)
@@ -149,38 +132,35 @@ private:
         //- Read and check the solution dictionary's keywords
         void readControls();
 
-        //- A stochastic collision model changes the parcels after the
-        //  tracking (the sums then carry its moments and majorants)
-        bool collisionModelActive() const;
-
-        //- Zero sums and add every parcel to them, in a pass of its own
-        //  (not reduced)
-        void addParcels(parcelSums& sums) const;
-
-        //- The step's sums over the parcels as they are now, in a pass of
-        //  its own (cloud totals global)
-        void sumParcels(parcelSums& sums) const;
-
-        //- FatalError unless every parcel the cloud counts was summed, i.e.
-        //  is linked in its list (sums of this processor's parcels)
-        void checkParcelCount(const parcelSums& sums) const;
+        //- FatalError unless the pass added every parcel the cloud counts,
+        //  i.e. every parcel is linked in its list
+        void checkParcelCount() const;
 
         //- Cell order at the first motion, after each write and every
         //  reorderInterval time steps (absolute time indices, so that a
         //  restart from any written time reorders as the continuous run)
         void reorderIfDue();
 
-        //- Cloud::move on a static mesh with the same result: the step
-        //  fractions are reset and the pending velocity change given in
-        //  the tracking pass rather than in passes of their own, and after
-        //  a processor transfer only the parcels received are tracked on,
-        //  not the whole cloud again
+        //- The fast path's motion: Cloud::move (v1912), operation for
+        //  operation on each parcel, with the pass's changes, accumulators
+        //  and the cell occupancy in its loop, and after a processor
+        //  transfer only the parcels received tracked on, not the whole
+        //  cloud again
         template<class TrackCloudType>
-        void moveParcels
+        void moveInOnePass
         (
             TrackCloudType& cloud,
             typename parcelType::trackingData& td,
             const scalar trackTime
+        );
+
+        //- The general path's motion: the changes, KinematicCloud::motion
+        //  and the accumulators, each in a pass of its own
+        template<class TrackCloudType>
+        void moveByCloudMove
+        (
+            TrackCloudType& cloud,
+            typename parcelType::trackingData& td
         );
 
 
@@ -229,39 +209,28 @@ public:
 
         // Access
 
+            //- OpenFOAM's general paths are taken (keyword generalPaths)
+            inline bool generalPaths() const;
+
             //- Position and track to face for the parcels' move loop
             inline const staticMeshTracker& tracker() const;
 
-            //- The sums over the parcels as they are now (cloud totals
-            //  global)
-            virtual const parcelSums& sums();
-
-            //- The sums of the parcels as the tracking pass left them, for
-            //  the collision model to correct
-            virtual parcelSums& collisionSums();
-
-            //- The end of the collision stage (checked, reduced, valid)
-            virtual void endSums();
-
-            //- Eq. 16: solid volume fraction per cell, as
-            //  KinematicCloud::theta, from the sums of this step
-            virtual const tmp<volScalarField> theta() const;
+            //- What the layers above register for the pass
+            inline trackingPass<parcelType>& pass();
 
 
-        // Velocity changes per cell
+        // The pass outside the motion
 
-            //- Give the parcels of each cell the velocity change dUp[cell]
-            //  at the start of the next tracking pass (no pass of its
-            //  own), or now if applyVelocityCorrection() is called first
-            void correctVelocities(const vectorField& dUp);
+            //- Every registered accumulator takes the parcels as they are
+            //  now, in a pass of its own: where they are needed before the
+            //  first motion, or after a change outside the pass
+            void sumParcels();
 
-            //- Give the parcels a pending velocity change now (before they
-            //  are written, injected beside or read outside the cloud)
-            void applyVelocityCorrection();
-
-            //- The velocity change per cell still to be given to the
-            //  parcels (empty: none)
-            inline const vectorField& pendingVelocityCorrection() const;
+            //- Give the pending start-of-step changes now, in a pass of
+            //  their own, and retake the sums: where the parcels are needed
+            //  as they will be before the next motion (written, or with
+            //  parcels injected beside them that must not be given them)
+            void giveChangesNow();
 
 
         // Cloud evolution functions
@@ -269,11 +238,6 @@ public:
             //- KinematicCloud::preEvolve, without rebuilding the cell
             //  occupancy the tracking pass filled
             void preEvolve();
-
-            //- Give a pending velocity change now if parcels are to be
-            //  injected this step: injected parcels must not receive the
-            //  change of the cell they are injected in
-            void applyVelocityCorrectionBeforeInjection();
 
             //- Particle motion
             template<class TrackCloudType>
@@ -288,10 +252,6 @@ public:
 
             //- Write the parcel fields (and reorder at the next motion)
             virtual void writeFields() const;
-
-            //- Print cloud information (KinematicCloud::info) from the
-            //  sums of the step
-            void info();
 };
 
 

@@ -17,6 +17,13 @@ License
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
+inline bool Foam::StaticMeshTrackingCloud<CloudType>::generalPaths() const
+{
+    return generalPaths_;
+}
+
+
+template<class CloudType>
 inline const Foam::staticMeshTracker&
 Foam::StaticMeshTrackingCloud<CloudType>::tracker() const
 {
@@ -25,10 +32,10 @@ Foam::StaticMeshTrackingCloud<CloudType>::tracker() const
 
 
 template<class CloudType>
-inline const Foam::vectorField&
-Foam::StaticMeshTrackingCloud<CloudType>::pendingVelocityCorrection() const
+inline Foam::trackingPass<typename CloudType::particleType>&
+Foam::StaticMeshTrackingCloud<CloudType>::pass()
 {
-    return pendingUCorrection_;
+    return pass_;
 }
 
 

@@ -18,16 +18,19 @@ Class
 
 Description
     What a parcel's move loop asks of the mesh: its position, its deviation
-    from the mesh centre plane (2D meshes) and the track to the next face.
-    On a static mesh with the stored tet geometry (stationaryTetCache) these
-    come from it, to the last bit the same as the general particle
-    functions; otherwise, or in a cell the stored geometry leaves to the
-    general path, from particle::position, deviationFromMeshCentre and
-    trackToFace.  The parcel does not see which.
+    from the mesh centre plane (2D meshes), the fraction of its displacement
+    that the Courant limit lets it track, and the track to the next face.
 
-    The cloud's tracking layer (StaticMeshTrackingCloud) owns one and builds
-    or drops the stored geometry as the mesh and the solution dictionary's
-    cacheTetGeometry ask.
+    On its fast path it answers them from the stored tet geometry of a
+    static mesh (staticTetCache) and evaluates the Courant limit only where
+    it can bind, to the last bit the answers of the general path, which are
+    those of particle::position, deviationFromMeshCentre and trackToFace and
+    of the limit in KinematicParcel::move.  A cell the stored geometry
+    leaves alone, or a moving mesh, takes the general path.  The parcel does
+    not see which.
+
+    The cloud's tracking layer (StaticMeshTrackingCloud) owns one and sets
+    its path.
 
 SourceFiles
     staticMeshTracker.H
@@ -37,7 +40,7 @@ SourceFiles
 #ifndef staticMeshTracker_H
 #define staticMeshTracker_H
 
-#include "stationaryTetCache.H"
+#include "staticTetCache.H"
 #include "autoPtr.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -54,26 +57,31 @@ class staticMeshTracker
     // Private Data
 
         //- Stored tet geometry, null when not used
-        autoPtr<stationaryTetCache> tetCache_;
+        autoPtr<staticTetCache> tetCache_;
+
+        //- The general path is taken everywhere
+        bool general_ = false;
 
 
 public:
 
     // Member Functions
 
-        //- Build the stored geometry for a static mesh when used and not
-        //  built (or the mesh changed), drop it on a moving mesh or when
-        //  not used.  Returns true when it was built now.
-        bool update(const polyMesh& mesh, const bool use)
+        //- Take the general path (general true) or the fast one: build the
+        //  stored geometry for a static mesh when not built (or the mesh
+        //  changed), drop it on a moving mesh or on the general path.
+        //  Returns true when it was built now.
+        bool update(const polyMesh& mesh, const bool general)
         {
-            if (!use || mesh.moving())
+            general_ = general;
+            if (general || mesh.moving())
             {
                 tetCache_.clear();
                 return false;
             }
             if (!tetCache_.valid() || mesh.changing())
             {
-                tetCache_.reset(new stationaryTetCache(mesh));
+                tetCache_.reset(new staticTetCache(mesh));
                 return true;
             }
             return false;
@@ -109,6 +117,28 @@ public:
                 tetCache_.valid()
               ? tetCache_->deviationFromMeshCentre(pos)
               : p.deviationFromMeshCentre();
+        }
+
+        //- The fraction f of the displacement s over the whole step that
+        //  the Courant limit of KinematicParcel::move lets a parcel track,
+        //  min(f, maxStep/max(SMALL*l, |s|)), maxStep = maxCo*l for the
+        //  cell length scale l.  Where (maxStep)^2 exceeds (f|s|)^2 by more
+        //  than round-off the limit does not bind and f stays, to the last
+        //  bit: most parcels move a small part of their cell in a step, and
+        //  this spares them the square root and the division.
+        inline scalar courantLimit
+        (
+            const scalar f,
+            const vector& s,
+            const scalar maxStep,
+            const scalar l
+        ) const
+        {
+            if (general_ || sqr(maxStep) < (1 + 1e-10)*sqr(f)*magSqr(s))
+            {
+                return min(f, maxStep/max(SMALL*l, mag(s)));
+            }
+            return f;
         }
 
         //- As particle::trackToFace(displacement, fraction)

@@ -36,17 +36,17 @@ void Foam::SpinningCloud<CloudType>::setModels()
 template<class CloudType>
 void Foam::SpinningCloud<CloudType>::setParcelForces(const bool report)
 {
-    fastForces_ =
-        this->solution().dict().template getOrDefault<bool>("fastForces", true);
-
-    parcelForces_.reset(new parcelForceListType(this->forces(), fastForces_));
+    parcelForces_.reset
+    (
+        new parcelForceListType(this->forces(), !this->generalPaths())
+    );
 
     if (report)
     {
         Info<< "    " << this->name() << ": particle forces "
             << (
                    parcelForces_->direct()
-                 ? "called directly (seed forces)"
+                 ? "called directly (the forces of Tanaka et al.)"
                  : "through ParticleForceList"
                )
             << endl;
@@ -126,7 +126,14 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(cloudName, rho, U, mu, g, false),
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
-    parcelForces_(nullptr)
+    parcelForces_(nullptr),
+    // The collision frequency's moments where a collision model is selected
+    sums_
+    (
+        this->pass(),
+        this->solution().active() && this->stochasticCollision().active()
+    ),
+    dragReturn_(this->pass())
 {
     if (this->solution().active())
     {
@@ -141,6 +148,10 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
 
         checkParcels();
     }
+
+    // The sums of the parcels as read, for what the solver asks before the
+    // first motion
+    this->sumParcels();
 }
 
 
@@ -154,9 +165,12 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(c, name),
     cloudCopyPtr_(nullptr),
     torqueModel_(c.torqueModel_->clone()),
-    parcelForces_(nullptr)
+    parcelForces_(nullptr),
+    sums_(this->pass(), c.sums_.collisionMoments()),
+    dragReturn_(this->pass())
 {
     setParcelForces(false);
+    this->sumParcels();
 }
 
 
@@ -171,11 +185,59 @@ Foam::SpinningCloud<CloudType>::SpinningCloud
     CloudType(mesh, name, c),
     cloudCopyPtr_(nullptr),
     torqueModel_(nullptr),
-    parcelForces_(nullptr)
+    parcelForces_(nullptr),
+    sums_(this->pass(), false),
+    dragReturn_(this->pass())
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::tmp<Foam::volScalarField>
+Foam::SpinningCloud<CloudType>::theta() const
+{
+    tmp<volScalarField> ttheta
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                this->name() + ":theta",
+                this->db().time().timeName(),
+                this->db(),
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            this->mesh(),
+            dimensionedScalar(dimless, Zero),
+            extrapolatedCalculatedFvPatchScalarField::typeName
+        )
+    );
+    volScalarField& theta = ttheta.ref();
+
+    theta.primitiveFieldRef() = sums_.cells().volume;
+    theta.primitiveFieldRef() /= this->mesh().V();
+    theta.correctBoundaryConditions();
+
+    return ttheta;
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::SpinningCloud<CloudType>::parcelMass() const
+{
+    return returnReduce(sums_.parcels().mass, sumOp<scalar>());
+}
+
+
+template<class CloudType>
+Foam::vector Foam::SpinningCloud<CloudType>::parcelMomentum() const
+{
+    return returnReduce(sums_.parcels().momentum, sumOp<vector>());
+}
+
 
 template<class CloudType>
 Foam::vector Foam::SpinningCloud<CloudType>::returnDragMomentum
@@ -196,8 +258,7 @@ Foam::vector Foam::SpinningCloud<CloudType>::returnDragMomentum
             Uc.primitiveField() - Uc.oldTime().primitiveField()
         );
         const scalarField& UCoeff = this->UCoeff().field();
-        const parcelSums& sums = this->sums();
-        const scalarField& cellMass = sums.cellMass;
+        const scalarField& cellMass = sums_.cells().mass;
 
         vectorField dUp(mesh.nCells(), Zero);
 
@@ -205,10 +266,9 @@ Foam::vector Foam::SpinningCloud<CloudType>::returnDragMomentum
         // over the cells.  A cell whose parcels all left it during the step
         // (UCoeff from their first sub-steps, no mass at the end) hands its
         // share to the parcels of its face neighbours, shared by mass, or
-        // where they are empty too, to all parcels.  Dropping it lost
-        // momentum in proportion to the empty cells: 1.6e-3 of the weight
-        // in a step at 10 parcels per cell, several weights in stiff
-        // coupling (issue 16).  An empty cell's dUp reaches no parcel.
+        // where they are empty too, to all parcels: dropping it would lose
+        // momentum in proportion to the empty cells, which stiff coupling
+        // makes many.  An empty cell's dUp reaches no parcel.
         const labelListList& cellCells = mesh.cellCells();
         vector unplaced(Zero);
         forAll(dUp, celli)
@@ -242,18 +302,23 @@ Foam::vector Foam::SpinningCloud<CloudType>::returnDragMomentum
             }
         }
         reduce(unplaced, sumOp<vector>());
-        if (magSqr(unplaced) > 0 && sums.mass > 0)
+        if (magSqr(unplaced) > 0)
         {
-            dUp += unplaced/sums.mass;
+            const scalar mass = parcelMass();
+            if (mass > 0)
+            {
+                dUp += unplaced/mass;
+            }
         }
         reduce(momentumGiven, sumOp<vector>());
 
-        this->correctVelocities(dUp);
+        dragReturn_.add(dUp);
     }
 
+    // The parcels are written as they are now
     if (this->db().time().writeTime())
     {
-        this->applyVelocityCorrection();
+        this->giveChangesNow();
     }
 
     return momentumGiven;
@@ -261,7 +326,7 @@ Foam::vector Foam::SpinningCloud<CloudType>::returnDragMomentum
 
 
 template<class CloudType>
-Foam::scalar Foam::SpinningCloud<CloudType>::maxCollisionFrequency()
+Foam::scalar Foam::SpinningCloud<CloudType>::maxCollisionFrequency() const
 {
     // Maxwellian estimate nu = n pi d^2 <g> = 4 n d^2 sqrt(pi theta), with
     // n the physical number density and theta the one-component velocity
@@ -269,25 +334,26 @@ Foam::scalar Foam::SpinningCloud<CloudType>::maxCollisionFrequency()
     // P_i.  The pending velocity change dU of a cell (the drag-momentum
     // return) shifts the cell's sums exactly: sum n (U + dU) = nU + n dU,
     // sum n |U + dU|^2 = nU2 + 2 dU.nU + n |dU|^2.
-    const parcelSums& sums = this->sums();
     const scalarField& V = this->mesh().V();
-    const vectorField& pendingU = this->pendingVelocityCorrection();
+    const vectorField& pendingU = dragReturn_.dU();
 
-    if (!sums.collisionMoments)
+    if (!sums_.collisionMoments())
     {
         FatalErrorInFunction
             << "cloud " << this->name() << ": the collision frequency needs"
             << " a stochastic collision model" << exit(FatalError);
     }
 
+    const typename spinningCloudSums<parcelType>::cellSums& cells =
+        sums_.cells();
     scalar nuMax = 0;
-    forAll(sums.cellParticles, celli)
+    forAll(cells.particles, celli)
     {
-        const scalar n = sums.cellParticles[celli];
+        const scalar n = cells.particles[celli];
         if (n > 0)
         {
-            vector nU = sums.cellParticlesU[celli];
-            scalar nU2 = sums.cellParticlesU2[celli];
+            vector nU = cells.particlesU[celli];
+            scalar nU2 = cells.particlesU2[celli];
             if (pendingU.size())
             {
                 const vector& dU = pendingU[celli];
@@ -296,7 +362,7 @@ Foam::scalar Foam::SpinningCloud<CloudType>::maxCollisionFrequency()
             }
             const vector Umean = nU/n;
             const scalar theta = max(nU2/n - magSqr(Umean), 0)/3;
-            const scalar d2 = sums.cellParticlesD2[celli]/n;
+            const scalar d2 = cells.particlesD2[celli]/n;
             const scalar nDensity = n/V[celli];
 
             nuMax = max
@@ -315,17 +381,20 @@ template<class CloudType>
 Foam::scalar Foam::SpinningCloud<CloudType>::minRelaxationTime
 (
     const scalar mu
-)
+) const
 {
-    return this->sums().minRhoD2/(18*mu);
+    return returnReduce(sums_.totals().minRhoD2, minOp<scalar>())/(18*mu);
 }
 
 
 template<class CloudType>
-void Foam::SpinningCloud<CloudType>::meanParticleVelocity(volVectorField& Up)
+void Foam::SpinningCloud<CloudType>::meanParticleVelocity
+(
+    volVectorField& Up
+) const
 {
-    const parcelSums& sums = this->sums();
-    Up.primitiveFieldRef() = sums.cellParticlesU/max(sums.cellParticles, VSMALL);
+    Up.primitiveFieldRef() =
+        sums_.cells().particlesU/max(sums_.cells().particles, VSMALL);
     Up.correctBoundaryConditions();
 }
 
@@ -356,7 +425,17 @@ void Foam::SpinningCloud<CloudType>::evolve()
 {
     if (this->solution().canEvolve())
     {
-        this->applyVelocityCorrectionBeforeInjection();
+        // Parcels injected this step must not receive the drag momentum of
+        // the cell they are injected in: given now, before the injection
+        bool injecting = this->surfaceFilm().active();
+        forAll(this->injectors(), i)
+        {
+            injecting = injecting || this->injectors()[i].active();
+        }
+        if (injecting)
+        {
+            this->giveChangesNow();
+        }
 
         typename parcelType::trackingData td(*this);
         this->solve(*this, td);
@@ -373,7 +452,7 @@ void Foam::SpinningCloud<CloudType>::motion
 )
 {
     torqueModel_->cacheFields(true);
-    if (fastForces_)
+    if (!this->generalPaths())
     {
         gasCells_.set(td);
     }
@@ -387,10 +466,32 @@ void Foam::SpinningCloud<CloudType>::motion
 template<class CloudType>
 void Foam::SpinningCloud<CloudType>::info()
 {
-    CloudType::info();
+    // KinematicCloud::info, its sums over the parcels from the tracking pass
+    const scalar massInSystem = parcelMass();
+    const vector linearMomentum = parcelMomentum();
+    const scalar totalParticlePerParcel =
+        returnReduce(sums_.totals().nParticle, sumOp<scalar>());
+    const scalar linearKineticEnergy =
+        returnReduce(sums_.totals().kineticEnergy, sumOp<scalar>());
+
+    const label nTotParcel = returnReduce(this->size(), sumOp<label>());
+    const scalar particlePerParcel =
+        nTotParcel ? totalParticlePerParcel/nTotParcel : 0;
+
+    Info<< "Cloud: " << this->name() << nl
+        << "    Current number of parcels       = " << nTotParcel << nl
+        << "    Current mass in system          = " << massInSystem << nl
+        << "    Linear momentum                 = " << linearMomentum << nl
+        << "   |Linear momentum|                = " << mag(linearMomentum) << nl
+        << "    Linear kinetic energy           = " << linearKineticEnergy << nl
+        << "    Average particle per parcel     = " << particlePerParcel << nl;
+
+    this->injectors().info(Info);
+    this->surfaceFilm().info(Info);
+    this->patchInteraction().info(Info);
 
     Info<< "    Rotational kinetic energy       = "
-        << this->sums().rotationalEnergy << nl;
+        << returnReduce(sums_.parcels().rotationalEnergy, sumOp<scalar>()) << nl;
 }
 
 

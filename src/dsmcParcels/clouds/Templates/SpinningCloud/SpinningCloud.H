@@ -17,23 +17,28 @@ Class
     Foam::SpinningCloud
 
 Description
-    The cloud of seed 000: the fluid torque on the spin of SpinningParcels
-    (Eq. 8), the parcels' forces through one list (ParcelForceList), and the
-    parcel-level quantities the coupled solver needs each step, all from
-    the step's one pass of sums of the tracking layer below it
-    (StaticMeshTrackingCloud):
+    The cloud of Tanaka et al.'s riser: the fluid torque on the spin of
+    SpinningParcels (Eq. 8), the parcels' forces through one list
+    (ParcelForceList), and the parcel-level quantities the coupled solver
+    needs each step, from the cloud's sums (spinningCloudSums), which it
+    registers with the tracking pass of the layer below it:
 
+      - theta: the solid volume fraction per cell (Eq. 16);
       - returnDragMomentum: Eq. 17's momentum exchange closed to round-off
-        (the drag momentum the gas took implicitly, given to the parcels);
+        (the drag momentum the gas took implicitly, given to the parcels at
+        the start of their next move, a start-of-step change of the pass);
       - maxCollisionFrequency: the largest hard-sphere collision frequency
         of a cell, the mean of Eq. 1's P_i per unit time, for the step;
       - minRelaxationTime: the smallest Stokes relaxation time, for the
         step;
-      - meanParticleVelocity: the cell mean of the particle velocity.
+      - meanParticleVelocity: the cell mean of the particle velocity;
+      - parcelMass, parcelMomentum: the cloud's totals.
 
     Everything else (forces, the DSMC collision stage as the stochastic
     collision model, injection, patch interaction) is the kinematic cloud's
-    own run-time selection.
+    own run-time selection.  On the cloud's general paths (generalPaths)
+    the forces are ParticleForceList's virtual calls and the gas values
+    KinematicParcel's interpolations.
 
     subModels
     {
@@ -54,6 +59,7 @@ SourceFiles
 #include "ParticleTorqueModel.H"
 #include "ParcelForceList.H"
 #include "gasCellValues.H"
+#include "spinningCloudSums.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -100,17 +106,70 @@ private:
         //- The particle forces as the parcels call them
         autoPtr<parcelForceListType> parcelForces_;
 
-        //- The fast paths of the parcel step are taken (solution keyword
-        //  fastForces, default true): the seed forces called directly and
-        //  the gas values of cell-interpolated fields read directly
-        bool fastForces_ = true;
-
         //- The gas values of the parcels' cells during the motion
         gasCellValues gasCells_;
 
         //- The dispersion model changes the gas velocity a parcel sees
         //  (not NoDispersion), as of the start of the motion
         bool disperse_ = true;
+
+        //- The sums over the parcels, taken in the tracking pass
+        spinningCloudSums<parcelType> sums_;
+
+        //- Eq. 17's drag momentum still to be given to the parcels: a
+        //  velocity change per cell, given at the start of their next move
+        //  (a start-of-step change of the tracking pass) rather than in a
+        //  pass of its own
+        class dragReturn
+        :
+            public trackingPass<parcelType>::startOfStep
+        {
+            //- Per cell: the change still to be given (empty: none)
+            vectorField dU_;
+
+        public:
+
+            explicit dragReturn(trackingPass<parcelType>& pass)
+            :
+                trackingPass<parcelType>::startOfStep(pass)
+            {}
+
+            //- The change per cell still to be given (empty: none)
+            const vectorField& dU() const
+            {
+                return dU_;
+            }
+
+            //- Add dU per cell to the change
+            void add(const vectorField& dU)
+            {
+                if (dU_.empty())
+                {
+                    dU_ = dU;
+                }
+                else
+                {
+                    dU_ += dU;
+                }
+            }
+
+            virtual bool pending() const
+            {
+                return dU_.size();
+            }
+
+            virtual void apply(parcelType& p) const
+            {
+                p.U() += dU_[p.cell()];
+            }
+
+            virtual void given()
+            {
+                dU_.clear();
+            }
+        };
+
+        dragReturn dragReturn_;
 
 
     // Private Member Functions
@@ -122,9 +181,8 @@ private:
         //- Set the cloud's own sub-models
         void setModels();
 
-        //- The parcels' force list (solution dictionary keyword fastForces,
-        //  default true: seed forces called directly where all are, and
-        //  the gas cell values read directly where interpolated by cell)
+        //- The parcels' force list: direct calls unless on the general
+        //  paths, or a force is not one of Tanaka et al.'s
         void setParcelForces(const bool report);
 
         //- Stop with a clear message on impossible parcel properties
@@ -200,7 +258,17 @@ public:
             inline bool disperse() const;
 
 
-        // What the coupled solver asks of the parcels (from the step's sums)
+        // What the coupled solver asks of the parcels (from the sums)
+
+            //- Eq. 16: solid volume fraction per cell, as
+            //  KinematicCloud::theta
+            const tmp<volScalarField> theta() const;
+
+            //- Mass of the physical particles [kg] (global)
+            scalar parcelMass() const;
+
+            //- Their momentum [kg m/s] (global)
+            vector parcelMomentum() const;
 
             //- Eq. 17: the gas took the implicit part of the drag with its
             //  new velocity Uc while the parcels moved with the old one;
@@ -212,13 +280,13 @@ public:
             //- Largest hard-sphere collision frequency of a cell [1/s],
             //  nu = 4 n d^2 sqrt(pi theta), the parcels' pending velocity
             //  change included
-            scalar maxCollisionFrequency();
+            scalar maxCollisionFrequency() const;
 
             //- Smallest Stokes relaxation time rho d^2/(18 mu) [s] (global)
-            scalar minRelaxationTime(const scalar mu);
+            scalar minRelaxationTime(const scalar mu) const;
 
             //- Cell mean of the physical particles' velocity
-            void meanParticleVelocity(volVectorField& Up);
+            void meanParticleVelocity(volVectorField& Up) const;
 
 
         // Cloud evolution functions
@@ -242,7 +310,8 @@ public:
 
         // I-O
 
-            //- Print cloud information, with the rotational energy
+            //- Print cloud information (KinematicCloud::info) from the sums,
+            //  with the rotational energy
             void info();
 };
 

@@ -142,9 +142,10 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
     // (analytical: (1 - exp(-dt/tau))/(1/tau)).  OpenFOAM's dt*Sp is its
     // limit for dt << tau; in stiff steps it grows as dt/tau without bound,
     // and the drag-momentum correction of the parcels (dUp = UCoeff/m dUc,
-    // SpinningCloud::returnDragMomentum) then carried them dt/tau times past the gas
-    // change and back: dp/dz flipped sign from step to step for 1 um
-    // particles at mass loading 15 (issue 16).  Sp*dtEff is at most massEff.
+    // SpinningCloud::returnDragMomentum) would carry them dt/tau times past
+    // the gas change and back, and dp/dz would flip sign from step to step
+    // for small heavy particles at high mass loading.  Sp*dtEff is at most
+    // massEff.
     // (dtEffSp: of the last velocityChange, which every path above calls
     // with the final Sp)
     Spu = Sp*dtEffSp;
@@ -246,8 +247,8 @@ bool Foam::SpinningParcel<ParcelType>::move
     const polyMesh& mesh = cloud.pMesh();
     const Vector<label>& solutionD = mesh.solutionD();
 
-    // Positions and tracks from the cloud's tracking layer (the stored tet
-    // geometry on static meshes; identical results)
+    // Positions, the Courant limit and the tracks from the cloud's tracking
+    // layer (its fast or general path: the same results)
     const staticMeshTracker& tracker = cloud.tracker();
 
     while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
@@ -264,19 +265,11 @@ bool Foam::SpinningParcel<ParcelType>::move
         const scalar l = cellLengthScale[p.cell()];
         const vector d = tracker.deviationFromMeshCentre(p, start);
 
+        // Fraction of the displacement to track in this loop: at most
+        // maxCo of the step's time and of the cell length scale
         scalar f = 1 - p.stepFraction();
         f = min(f, maxCo);
-
-        // The Courant limit f = min(f, maxCo*l/|s|), evaluated only where
-        // it can bind: where (maxCo*l)^2 exceeds (f|s|)^2 by more than
-        // round-off, maxCo*l/|s| > f and f stays, to the last bit.  Most
-        // parcels move a small part of their cell a step; this saves them
-        // the square root and the division.
-        const scalar maxStep = maxCo*l;
-        if (sqr(maxStep) < (1 + 1e-10)*sqr(f)*magSqr(s))
-        {
-            f = min(f, maxStep/max(SMALL*l, mag(s)));
-        }
+        f = tracker.courantLimit(f, s, maxCo*l, l);
 
         if (p.active())
         {

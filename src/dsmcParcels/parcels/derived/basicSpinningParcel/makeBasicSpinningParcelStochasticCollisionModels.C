@@ -14,8 +14,8 @@ License
     License in the LICENSE file.
 -------------------------------------------------------------------------------
 Description
-    Stochastic (DSMC) collision models for the spinning cloud:
-    none, modifiedNanbu (seed 000 Eq. 1-2) and noTimeCounter (Bird), both
+    Stochastic (DSMC) collision models for the spinning cloud: none,
+    modifiedNanbu (Tanaka et al., Eq. 1-2) and noTimeCounter (Bird), both
     with the hard-sphere impulse of Eq. 9-13.
 
 \*---------------------------------------------------------------------------*/

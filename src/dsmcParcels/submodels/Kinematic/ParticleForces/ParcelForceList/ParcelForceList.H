@@ -19,11 +19,11 @@ Class
 Description
     The cloud's particle forces as the parcels call them: the interface of
     ParticleForceList (calcCoupled, calcNonCoupled, massEff).  When every
-    force selected in the cloud's particleForces is one of the seed forces
-    of this library (MorsiAlexanderDrag, totalPressureGradient, MagnusLift,
-    SaffmanLift, weight; Eq. 3-7) and direct calls are asked for (the
-    cloud's solution keyword fastForces, default true), they are evaluated
-    without virtual dispatch; otherwise each call is ParticleForceList's.
+    force selected in the cloud's particleForces is one of the forces of
+    Tanaka et al. in this library (MorsiAlexanderDrag, totalPressureGradient,
+    MagnusLift, SaffmanLift, weight; Eq. 3-7) and the cloud is on its fast
+    paths (generalPaths false, the default), they are evaluated without
+    virtual dispatch; otherwise each call is ParticleForceList's.
 
     ParticleForceList::calcCoupled, calcNonCoupled and massEff each loop
     over all forces with a virtual call per force; each call returns its
@@ -31,11 +31,11 @@ Description
     loops took a sixth of a parcel step on the riser).  Here each force is
     called by its class name (a direct, inlinable call) in the list's order,
     and the forces that contribute nothing to a sum (the base class's zero
-    calcCoupled, calcNonCoupled or massAdd, which none of the seed forces
+    calcCoupled, calcNonCoupled or massAdd, which none of these forces
     overrides but one of the two) are not added.  Adding an exact zero to a
     sum that starts at +0 leaves it unchanged to the bit, so the results
     are those of ParticleForceList to the last bit (checked by
-    tests/test_performance_paths.py against fastForces false).
+    tests/test_performance_paths.py against generalPaths true).
 
     Valid while the list's calcCoupled/calcNonCoupled flags are on, as they
     are for KinematicCloud-derived clouds that do not switch them (MPPIC and
@@ -94,7 +94,7 @@ class ParcelForceList
         //- The cloud's force list
         const ParticleForceList<CloudType>& forces_;
 
-        //- The forces are called directly (all are seed forces)
+        //- The forces are called directly (all are Tanaka et al.'s)
         bool direct_;
 
         //- The forces with a coupled part, in the list's order
@@ -106,7 +106,7 @@ class ParcelForceList
 
     // Private Member Functions
 
-        //- Fill the direct-call lists; false if a force is not a seed force
+        //- Fill the direct-call lists; false if a force is not one of them
         bool setDirect()
         {
             forAll(forces_, i)
@@ -148,8 +148,8 @@ public:
 
     // Constructors
 
-        //- The cloud's forces, called directly if asked and all are seed
-        //  forces
+        //- The cloud's forces, called directly if asked and all are
+        //  Tanaka et al.'s
         ParcelForceList
         (
             const ParticleForceList<CloudType>& forces,
@@ -248,7 +248,7 @@ public:
             return value;
         }
 
-        //- ParticleForceList::massEff (no seed force adds mass)
+        //- ParticleForceList::massEff (none of these forces adds mass)
         inline scalar massEff
         (
             const parcelType& p,

@@ -38,7 +38,9 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     writeFile_(this->coeffDict().template getOrDefault<bool>("writeFile", true)),
     streams_(this->coeffDict().template get<label>("seed")),
     filePtr_(nullptr),
-    warnedSubCycle_(false)
+    warnedSubCycle_(false),
+    pass_(trackingPass<parcelType>::New(owner)),
+    stepSums_(pass_)
 {
     if (maxSubCycles_ < 1)
     {
@@ -68,47 +70,13 @@ Foam::DSMCCollision<CloudType>::DSMCCollision
     writeFile_(cm.writeFile_),
     streams_(cm.streams_),
     filePtr_(nullptr),
-    warnedSubCycle_(cm.warnedSubCycle_)
+    warnedSubCycle_(cm.warnedSubCycle_),
+    pass_(cm.pass_),
+    stepSums_(cm.stepSums_)
 {}
 
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
-
-template<class CloudType>
-Foam::parcelSumsProvider& Foam::DSMCCollision<CloudType>::sumsProvider()
-{
-    parcelSumsProvider* provider =
-        dynamic_cast<parcelSumsProvider*>(&this->owner());
-
-    if (!provider)
-    {
-        FatalErrorInFunction
-            << this->modelType() << ": cloud " << this->owner().name()
-            << " takes no step sums (parcelSumsProvider); the DSMC models"
-            << " need a cloud with the tracking layer StaticMeshTrackingCloud"
-            << " (basicSpinningCloud)" << exit(FatalError);
-    }
-
-    return *provider;
-}
-
-
-template<class CloudType>
-const Foam::parcelSums& Foam::DSMCCollision<CloudType>::cloudSums()
-{
-    const parcelSums& sums = sumsProvider().sums();
-
-    if (!sums.collisionMoments)
-    {
-        FatalErrorInFunction
-            << this->modelType() << ": the step sums of cloud "
-            << this->owner().name() << " lack the collision moments"
-            << exit(FatalError);
-    }
-
-    return sums;
-}
-
 
 template<class CloudType>
 void Foam::DSMCCollision<CloudType>::collide
@@ -127,23 +95,15 @@ void Foam::DSMCCollision<CloudType>::collide
 
     stepStats stats;
 
-    // The step's sums, taken in the tracking pass with the cells'
-    // majorants: the models read the majorants and correct the sums for
-    // each parcel they change
-    parcelSumsProvider& provider = sumsProvider();
-    parcelSums& sums = provider.collisionSums();
-
     forAll(pInCell, celli)
     {
         const DynamicList<parcelType*>& cellParcels = pInCell[celli];
 
         if (cellParcels.size() >= 2)
         {
-            collideCell(cellParcels, celli, V[celli], dt, sums, stats);
+            collideCell(cellParcels, celli, V[celli], dt, stats);
         }
     }
-
-    provider.endSums();
 
     diagnostics(stats, dt);
 
@@ -168,13 +128,12 @@ void Foam::DSMCCollision<CloudType>::diagnostics
 
     // Cloud moments after the collisions (global): mass-weighted mean
     // velocity and temperatures, momentum
-    const parcelSums& sums = cloudSums();
-    scalar nParcels = sums.nParcels;
-    const scalar M = sums.mass;
-    const vector& P = sums.momentum;
-    const vector& S2 = sums.massU2;
-    const scalar Pscale = sums.massSpeed;
-    const scalar Erot = sums.rotationalEnergy;
+    scalar nParcels = stepSums_.moments().nParcels;
+    scalar M = stepSums_.parcels().mass;
+    vector P = stepSums_.parcels().momentum;
+    vector S2 = stepSums_.moments().massU2;
+    scalar Pscale = stepSums_.moments().massSpeed;
+    scalar Erot = stepSums_.parcels().rotationalEnergy;
 
     scalar nColl = stats.nColl;
     scalar nEvents = stats.nEvents;
@@ -185,6 +144,11 @@ void Foam::DSMCCollision<CloudType>::diagnostics
     label nOverflow = stats.nOverflow;
 
     reduce(nParcels, sumOp<scalar>());
+    reduce(M, sumOp<scalar>());
+    reduce(P, sumOp<vector>());
+    reduce(S2, sumOp<vector>());
+    reduce(Pscale, sumOp<scalar>());
+    reduce(Erot, sumOp<scalar>());
     reduce(nColl, sumOp<scalar>());
     reduce(nEvents, sumOp<scalar>());
     reduce(maxPi, maxOp<scalar>());

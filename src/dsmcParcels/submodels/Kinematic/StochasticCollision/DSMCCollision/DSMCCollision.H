@@ -17,8 +17,8 @@ Class
     Foam::DSMCCollision
 
 Description
-    Common base of the DSMC particle-particle collision stage (seed 000,
-    section 2.1.2, step 2): after the collision-free motion of a step,
+    Common base of the DSMC particle-particle collision stage (Tanaka et
+    al., section 2.1.2, step 2): after the collision-free motion of a step,
     collisions between parcels in the same cell are sampled and velocities
     and spins are replaced (HardSphereImpulse, Eq. 9-13) without moving the
     parcels. Derived schemes implement collideCell():
@@ -32,13 +32,14 @@ Description
       - the parcels of each cell: the cloud's cell occupancy
         (KinematicCloud::cellOccupancy, updated after each motion; cloud
         order within a cell);
-      - the step's sums of the cloud (parcelSumsProvider): taken in the
-        tracking pass with the cells' majorants of the collision stage
-        (velocity range, largest diameter and nParticle), corrected here
-        for each parcel a collision changes;
+      - the stage's sums of the parcels (DSMCStepSums), registered with the
+        cloud's tracking pass: each cell's majorants (velocity range,
+        largest diameter and nParticle) and the moments of the diagnostics;
+      - each change of a parcel's velocity and spin, announced to the
+        pass, so that every sum registered with it is corrected for it;
       - per-step diagnostics, reduced over processors, in the log and in
         postProcessing/<cloud>/<model>/<startTime>/collisions.dat; the
-        cloud moments in them are those sums after the collisions.
+        cloud moments in them are those after the collisions.
 
     The parcel type must provide omega() and momentOfInertia()
     (SpinningParcel); the models are only instantiated (and so only
@@ -77,7 +78,8 @@ SourceFiles
 #include "StochasticCollisionModel.H"
 #include "HardSphereImpulse.H"
 #include "DSMCRandomStreams.H"
-#include "parcelSumsProvider.H"
+#include "trackingPass.H"
+#include "DSMCStepSums.H"
 #include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -153,6 +155,12 @@ protected:
         //- Warned about sub-cycling
         bool warnedSubCycle_;
 
+        //- The cloud's tracking pass
+        trackingPass<parcelType>& pass_;
+
+        //- The stage's sums, taken in the pass
+        DSMCStepSums<CloudType> stepSums_;
+
 
     // Protected Member Functions
 
@@ -162,31 +170,30 @@ protected:
             return sphere{p.U(), p.omega(), p.mass(), p.d(), p.momentOfInertia()};
         }
 
-        //- Store velocity and spin of a sphere state in a parcel, and
-        //  correct the step's sums for the change
-        inline static void storeSphere
-        (
-            const sphere& s,
-            parcelType& p,
-            parcelSums& sums
-        )
+        //- Store velocity and spin of a sphere state in a parcel, announced
+        //  to the pass
+        inline void storeSphere(const sphere& s, parcelType& p)
         {
-            sums.changeMotion(p, s.U, s.omega);
+            pass_.changing(p);
             p.U() = s.U;
             p.omega() = s.omega;
+            pass_.changed(p);
         }
 
-        //- Collide the parcels of cell celli (N >= 2) of volume V over dt;
-        //  sums are the step's sums of the parcels as the motion left them
-        //  (with the cell's majorants), to be corrected through
-        //  storeSphere for each parcel changed
+        //- The cells' majorants, of the parcels as the motion left them
+        const DSMCStepSums<CloudType>& stepSums() const
+        {
+            return stepSums_;
+        }
+
+        //- Collide the parcels of cell celli (N >= 2) of volume V over dt,
+        //  each parcel changed through storeSphere
         virtual void collideCell
         (
             const UList<parcelType*>& parcels,
             const label celli,
             const scalar V,
             const scalar dt,
-            parcelSums& sums,
             stepStats& stats
         ) = 0;
 
@@ -199,13 +206,6 @@ protected:
 
         //- Reduce, log and write the diagnostics of a step
         void diagnostics(const stepStats& stats, const scalar dt);
-
-        //- The cloud as the provider of the step's sums (FatalError if the
-        //  cloud takes none)
-        parcelSumsProvider& sumsProvider();
-
-        //- The cloud's step sums, with the collision moments
-        const parcelSums& cloudSums();
 
         //- Events per collision: 1 (only particle i) or 2 (pair)
         virtual scalar eventsPerCollision() const = 0;

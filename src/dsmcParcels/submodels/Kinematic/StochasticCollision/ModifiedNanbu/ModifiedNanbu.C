@@ -70,7 +70,6 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
     const label celli,
     const scalar V,
     const scalar dt,
-    parcelSums& sums,
     stepStats& stats
 )
 {
@@ -81,9 +80,11 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
 
     // The cell's majorants, taken in the tracking pass: no parcel of the
     // cell has changed since.  |U_i - U_j| <= |range of U| = gBound
-    const scalar gBound = mag(sums.cellUMax[celli] - sums.cellUMin[celli]);
-    const scalar dMax = sums.cellDMax[celli];
-    const scalar wMax = sums.cellWMax[celli];
+    const typename DSMCStepSums<CloudType>::cellMajorants& cell =
+        this->stepSums().cell(celli);
+    const scalar gBound = mag(cell.UMax - cell.UMin);
+    const scalar dMax = cell.dMax;
+    const scalar wMax = cell.wMax;
 
     // Upper bound of N P_ij = N w_j sigma_ij g_ij dt/V (Eq. 2), which is
     // also one of P_i = sum_j P_ij (Eq. 1)
@@ -203,7 +204,7 @@ void Foam::ModifiedNanbu<CloudType>::collideCell
                 HardSphereImpulse::applyToFirst(snew, n, J);
                 changedAt_[i] = before_.size();
                 before_.append(si);
-                this->storeSphere(snew, *parcels[i], sums);
+                this->storeSphere(snew, *parcels[i]);
 
                 stats.nColl += 1;
                 stats.nEvents += 1;

@@ -18,7 +18,7 @@ Class
 
 Description
     Modified Nanbu DSMC collision scheme (Illner & Neunzert 1987; Babovsky
-    1986), seed 000 section 2.1.2.
+    1986), Tanaka et al. section 2.1.2.
 
     For each of the N parcels i in a cell of volume V, the probability that
     (a physical particle of) parcel i collides with one of parcel j within
@@ -43,7 +43,7 @@ Description
 
     Time step limit: where the cheap bound N w_max sigma_max g_max dt/V
     (g_max = |range of U|, w_max, the range and d_max the cell's majorants
-    in the step's sums, taken in the tracking pass) exceeds 1, the exact
+    the stage's sums took in the tracking pass) exceeds 1, the exact
     largest N P_ij of the cell is computed (O(N^2)) and, if it exceeds 1,
     the collision stage of that cell is sub-cycled with
     nSub = ceil(max N P_ij) sub-steps of dt/nSub (each parcel then collides
@@ -117,7 +117,6 @@ protected:
             const label celli,
             const scalar V,
             const scalar dt,
-            parcelSums& sums,
             stepStats& stats
         );
 

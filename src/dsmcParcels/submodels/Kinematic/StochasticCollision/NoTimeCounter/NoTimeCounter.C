@@ -76,7 +76,6 @@ void Foam::NoTimeCounter<CloudType>::collideCell
     const label celli,
     const scalar V,
     const scalar dt,
-    parcelSums& sums,
     stepStats& stats
 )
 {
@@ -86,16 +85,17 @@ void Foam::NoTimeCounter<CloudType>::collideCell
     DSMCRandom& rnd = this->rnd();
 
     // The cell's velocity range, largest diameter and nParticle sum are in
-    // the step's sums of the tracking pass (no parcel of the cell has
+    // the stage's sums of the tracking pass (no parcel of the cell has
     // changed since).  |U_i - U_j| <= |U_i - Umean| + |U_j - Umean|
     // <= 2 cMax, and <= |range of U|: the tighter of the two
+    const typename DSMCStepSums<CloudType>::cellMajorants& cell =
+        this->stepSums().cell(celli);
     scalar cMax, sumC;
     velocitySpread(parcels, cMax, sumC);
-    const scalar gBound =
-        min(2*cMax, mag(sums.cellUMax[celli] - sums.cellUMin[celli]));
-    const scalar dMax = sums.cellDMax[celli];
+    const scalar gBound = min(2*cMax, mag(cell.UMax - cell.UMin));
+    const scalar dMax = cell.dMax;
 
-    const scalar wMean = sums.cellParticles[celli]/N;
+    const scalar wMean = cell.particles/N;
     scalar sigmaGMax = pi*sqr(dMax)*gBound;
 
     // Diagnostics with the same meaning as for modifiedNanbu
@@ -142,8 +142,8 @@ void Foam::NoTimeCounter<CloudType>::collideCell
             // Both partners (Eq. 9-10 for i, the reaction for j)
             HardSphereImpulse::applyToFirst(si, n, J);
             HardSphereImpulse::applyToSecond(sj, n, J);
-            this->storeSphere(si, *parcels[i], sums);
-            this->storeSphere(sj, *parcels[j], sums);
+            this->storeSphere(si, *parcels[i]);
+            this->storeSphere(sj, *parcels[j]);
 
             stats.nColl += 1;
             stats.nEvents += 2;

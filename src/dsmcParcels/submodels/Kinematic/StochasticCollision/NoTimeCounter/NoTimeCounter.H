@@ -94,7 +94,6 @@ protected:
             const label celli,
             const scalar V,
             const scalar dt,
-            parcelSums& sums,
             stepStats& stats
         );
 

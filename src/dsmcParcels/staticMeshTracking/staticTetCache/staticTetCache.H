@@ -14,7 +14,7 @@ License
     License in the LICENSE file.
 -------------------------------------------------------------------------------
 Class
-    Foam::stationaryTetCache
+    Foam::staticTetCache
 
 Description
     The geometry and the within-cell connectivity of every tracking tet of
@@ -30,7 +30,7 @@ Description
     expressions, and, for each of its faces 1-3 (the faces inside the cell),
     the tet behind it with the permutation of the barycentric coordinates
     that particle::changeTet applies (found once by the same search).
-    trackToFace() is particle::trackToFace (stationary mesh) operation for
+    trackToFace() is particle::trackToFace (static mesh) operation for
     operation up to the cell face, so its result is the general path's to
     the last bit; what happens on the cell face (cell change, cyclic,
     processor and wall patches) is left to particle::hitFace as always.
@@ -43,8 +43,8 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef stationaryTetCache_H
-#define stationaryTetCache_H
+#ifndef staticTetCache_H
+#define staticTetCache_H
 
 #include "polyMesh.H"
 #include "particle.H"
@@ -58,7 +58,7 @@ Description
 namespace Foam
 {
 
-class stationaryTetCache
+class staticTetCache
 {
     // Private data
 
@@ -137,12 +137,142 @@ class stationaryTetCache
             label& newFacei,
             label& newTetPti,
             unsigned char perm[3]
-        ) const;
+        ) const
+        {
+            // The coordinates b, c, d as indices into the old ones
+            label b = 1, c = 2, d = 3;
+            auto reflect = [&]() { std::swap(c, d); };
+            auto rotate = [&](const bool reverse)
+            {
+                if (!reverse)
+                {
+                    const label t = b; b = c; c = d; d = t;
+                }
+                else
+                {
+                    const label t = d; d = c; c = b; b = t;
+                }
+            };
+            auto done = [&]()
+            {
+                perm[0] = b; perm[1] = c; perm[2] = d;
+                return true;
+            };
+
+            newFacei = facei;
+            newTetPti = tetPti;
+
+            // particle::changeTet: the next triangle of the same face ...
+            const bool isOwner = mesh_.faceOwner()[facei] == celli;
+            const label lastTetPti = mesh_.faces()[facei].size() - 2;
+
+            if (tetTriI == 2 || tetTriI == 3)
+            {
+                const bool up = (tetTriI == 2) == isOwner;
+                if (up && tetPti != lastTetPti)
+                {
+                    reflect();
+                    newTetPti = tetPti + 1;
+                    return done();
+                }
+                if (!up && tetPti != 1)
+                {
+                    reflect();
+                    newTetPti = tetPti - 1;
+                    return done();
+                }
+            }
+
+            // ... or particle::changeFace: the face of the cell sharing the edge
+            const triFace triOldIs
+            (
+                tetIndices(celli, facei, tetPti).faceTriIs(mesh_, false)
+            );
+
+            edge sharedEdge;
+            if (tetTriI == 1)
+            {
+                sharedEdge = edge(triOldIs[1], triOldIs[2]);
+            }
+            else if (tetTriI == 2)
+            {
+                sharedEdge = edge(triOldIs[2], triOldIs[0]);
+            }
+            else
+            {
+                sharedEdge = edge(triOldIs[0], triOldIs[1]);
+            }
+
+            newTetPti = -1;
+            for (const label cellFacei : mesh_.cells()[celli])
+            {
+                const face& newFace = mesh_.faces()[cellFacei];
+                if (cellFacei == facei)
+                {
+                    continue;
+                }
+
+                const label edgeComp = mesh_.faceOwner()[cellFacei] == celli ? -1 : +1;
+                label edgei = 0;
+                for
+                (
+                    ;
+                    edgei < newFace.size()
+                 && edge::compare(sharedEdge, newFace.faceEdge(edgei)) != edgeComp;
+                    ++edgei
+                );
+
+                if (edgei >= newFace.size())
+                {
+                    continue;
+                }
+
+                const label newBasei = max(0, mesh_.tetBasePtIs()[cellFacei]);
+                edgei = (edgei - newBasei + newFace.size()) % newFace.size();
+                edgei = min(max(1, edgei), newFace.size() - 2);
+
+                newFacei = cellFacei;
+                newTetPti = edgei;
+                break;
+            }
+
+            if (newTetPti == -1)
+            {
+                return false;
+            }
+
+            if (sharedEdge.otherVertex(triOldIs[1]) == -1)
+            {
+                rotate(false);
+            }
+            else if (sharedEdge.otherVertex(triOldIs[2]) == -1)
+            {
+                rotate(true);
+            }
+
+            const triFace triNewIs
+            (
+                tetIndices(celli, newFacei, newTetPti).faceTriIs(mesh_, false)
+            );
+
+            reflect();
+
+            if (sharedEdge.otherVertex(triNewIs[1]) == -1)
+            {
+                rotate(true);
+            }
+            else if (sharedEdge.otherVertex(triNewIs[2]) == -1)
+            {
+                rotate(false);
+            }
+
+            return done();
+        }
 
 
 public:
 
-    explicit stationaryTetCache(const polyMesh& mesh)
+    explicit staticTetCache(const polyMesh& mesh)
     :
         mesh_(mesh),
         faces_(mesh.nFaces()),
@@ -297,7 +427,7 @@ public:
                 return false;
             }
 
-            // As particle::trackToFace; the stationary tracking does not
+            // As particle::trackToFace; the static-mesh tracking does not
             // read the incoming tet face index
             p.face() = -1;
             scalar f = 1;
@@ -393,150 +523,6 @@ private:
             return iH != -1 ? 1 - muH*detA : 0;
         }
 };
-
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-inline bool stationaryTetCache::changeTet
-(
-    const label celli,
-    const label facei,
-    const label tetPti,
-    const label tetTriI,
-    label& newFacei,
-    label& newTetPti,
-    unsigned char perm[3]
-) const
-{
-    // The coordinates b, c, d as indices into the old ones
-    label b = 1, c = 2, d = 3;
-    auto reflect = [&]() { std::swap(c, d); };
-    auto rotate = [&](const bool reverse)
-    {
-        if (!reverse)
-        {
-            const label t = b; b = c; c = d; d = t;
-        }
-        else
-        {
-            const label t = d; d = c; c = b; b = t;
-        }
-    };
-    auto done = [&]()
-    {
-        perm[0] = b; perm[1] = c; perm[2] = d;
-        return true;
-    };
-
-    newFacei = facei;
-    newTetPti = tetPti;
-
-    // particle::changeTet: the next triangle of the same face ...
-    const bool isOwner = mesh_.faceOwner()[facei] == celli;
-    const label lastTetPti = mesh_.faces()[facei].size() - 2;
-
-    if (tetTriI == 2 || tetTriI == 3)
-    {
-        const bool up = (tetTriI == 2) == isOwner;
-        if (up && tetPti != lastTetPti)
-        {
-            reflect();
-            newTetPti = tetPti + 1;
-            return done();
-        }
-        if (!up && tetPti != 1)
-        {
-            reflect();
-            newTetPti = tetPti - 1;
-            return done();
-        }
-    }
-
-    // ... or particle::changeFace: the face of the cell sharing the edge
-    const triFace triOldIs
-    (
-        tetIndices(celli, facei, tetPti).faceTriIs(mesh_, false)
-    );
-
-    edge sharedEdge;
-    if (tetTriI == 1)
-    {
-        sharedEdge = edge(triOldIs[1], triOldIs[2]);
-    }
-    else if (tetTriI == 2)
-    {
-        sharedEdge = edge(triOldIs[2], triOldIs[0]);
-    }
-    else
-    {
-        sharedEdge = edge(triOldIs[0], triOldIs[1]);
-    }
-
-    newTetPti = -1;
-    for (const label cellFacei : mesh_.cells()[celli])
-    {
-        const face& newFace = mesh_.faces()[cellFacei];
-        if (cellFacei == facei)
-        {
-            continue;
-        }
-
-        const label edgeComp = mesh_.faceOwner()[cellFacei] == celli ? -1 : +1;
-        label edgei = 0;
-        for
-        (
-            ;
-            edgei < newFace.size()
-         && edge::compare(sharedEdge, newFace.faceEdge(edgei)) != edgeComp;
-            ++edgei
-        );
-
-        if (edgei >= newFace.size())
-        {
-            continue;
-        }
-
-        const label newBasei = max(0, mesh_.tetBasePtIs()[cellFacei]);
-        edgei = (edgei - newBasei + newFace.size()) % newFace.size();
-        edgei = min(max(1, edgei), newFace.size() - 2);
-
-        newFacei = cellFacei;
-        newTetPti = edgei;
-        break;
-    }
-
-    if (newTetPti == -1)
-    {
-        return false;
-    }
-
-    if (sharedEdge.otherVertex(triOldIs[1]) == -1)
-    {
-        rotate(false);
-    }
-    else if (sharedEdge.otherVertex(triOldIs[2]) == -1)
-    {
-        rotate(true);
-    }
-
-    const triFace triNewIs
-    (
-        tetIndices(celli, newFacei, newTetPti).faceTriIs(mesh_, false)
-    );
-
-    reflect();
-
-    if (sharedEdge.otherVertex(triNewIs[1]) == -1)
-    {
-        rotate(true);
-    }
-    else if (sharedEdge.otherVertex(triNewIs[2]) == -1)
-    {
-        rotate(false);
-    }
-
-    return done();
-}
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -19,11 +19,12 @@ Class
 Description
     The gas density, velocity and viscosity that a parcel's step sees, read
     from its cell's values directly while the cloud's interpolationSchemes
-    interpolate all three by cell (interpolationCell, the seed's setting):
-    the same values as KinematicParcel::setCellValues without its three
-    virtual interpolation calls a parcel segment.  Set by the cloud for its
-    motion from the tracking data's interpolations, cleared after; while
-    not set the parcel takes KinematicParcel's path.
+    interpolate all three by cell (interpolationCell, as the riser cases
+    do): the same values as KinematicParcel::setCellValues without its
+    three virtual interpolation calls a parcel segment.  Set by the cloud
+    for its motion from the tracking data's interpolations, cleared after;
+    while not set (or on the cloud's general paths) the parcel takes
+    KinematicParcel's path.
 
 \*---------------------------------------------------------------------------*/
 
