@@ -220,3 +220,22 @@ def test_parcel_reordering_changes_only_round_off(tmp_path):
                never_wall=runs["never"].wall_time, **errors)
         assert max(errors.values()) < 1e-10
 
+
+@pytest.mark.parametrize("gravity, log_line", [
+    ("weight", "particle forces called directly"),
+    ("gravity", "particle forces through ParticleForceList's virtual calls: gravity is not one of this "
+                "library's forces, which alone are called directly"),
+])
+def test_the_log_says_how_the_forces_are_called(tmp_path, gravity, log_line):
+    """Every force of this library is called directly; a force that is not
+    one of them (OpenFOAM's gravity) sends the list through
+    ParticleForceList's virtual calls, and the cloud's log says so and
+    names the force."""
+    params = RiserParameters(
+        ny=4, nz=4, parcels=200, width=0.01, height=0.0125, end_time=1e-3, write_interval=1e-3,
+        delta_t=2e-4, forces=("MorsiAlexanderDrag", "totalPressureGradient", gravity),
+        torque_model="none", collision_model="none",
+    )
+    _write_exact_case(tmp_path / "case", params)
+    run = run_foam(tmp_path / "case", "dsmcParcelFoam", timeout=300)
+    assert log_line in run.log

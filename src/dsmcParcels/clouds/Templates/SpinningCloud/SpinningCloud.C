@@ -38,18 +38,21 @@ void Foam::SpinningCloud<CloudType>::setParcelForces(const bool report)
 {
     parcelForces_.reset
     (
-        new parcelForceListType(this->forces(), !this->generalPaths())
+        new parcelForceListType(this->forces(), this->generalPaths())
     );
 
     if (report)
     {
-        Info<< "    " << this->name() << ": particle forces "
-            << (
-                   parcelForces_->direct()
-                 ? "called directly (the forces of Tanaka et al.)"
-                 : "through ParticleForceList"
-               )
-            << endl;
+        Info<< "    " << this->name() << ": particle forces ";
+        if (parcelForces_->direct())
+        {
+            Info<< "called directly" << endl;
+        }
+        else
+        {
+            Info<< "through ParticleForceList's virtual calls: "
+                << parcelForces_->reason().c_str() << endl;
+        }
     }
 }
 

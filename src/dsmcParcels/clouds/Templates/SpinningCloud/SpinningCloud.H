@@ -182,7 +182,7 @@ private:
         void setModels();
 
         //- The parcels' force list: direct calls unless on the general
-        //  paths, or a force is not one of Tanaka et al.'s
+        //  paths, or a force is not one of the library's
         void setParcelForces(const bool report);
 
         //- Stop with a clear message on impossible parcel properties

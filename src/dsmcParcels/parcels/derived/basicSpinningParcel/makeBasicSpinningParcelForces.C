@@ -14,30 +14,19 @@ License
     License in the LICENSE file.
 -------------------------------------------------------------------------------
 Description
-    Particle forces for the spinning cloud: OpenFOAM's own and the forces of
-    Tanaka et al. (Eq. 3-7), and a packing stress for dense scenes.
+    Particle forces for the spinning cloud: OpenFOAM's own and this
+    library's (libraryParticleForces.H: the forces of Tanaka et al.,
+    Eq. 3-7, and a packing stress for dense scenes).
 
 \*---------------------------------------------------------------------------*/
 
 #include "basicSpinningCloud.H"
 #include "makeParcelForces.H"
-
-#include "MorsiAlexanderDragForce.H"
-#include "TotalPressureGradientForce.H"
-#include "WeightForce.H"
-#include "MagnusLiftForce.H"
-#include "SaffmanLiftForce.H"
-#include "ParticleStressForce.H"
+#include "libraryParticleForces.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 makeParcelForces(basicSpinningCloud);
-
-makeParticleForceModelType(MorsiAlexanderDragForce, basicSpinningCloud);
-makeParticleForceModelType(TotalPressureGradientForce, basicSpinningCloud);
-makeParticleForceModelType(WeightForce, basicSpinningCloud);
-makeParticleForceModelType(MagnusLiftForce, basicSpinningCloud);
-makeParticleForceModelType(SaffmanLiftForce, basicSpinningCloud);
-makeParticleForceModelType(ParticleStressForce, basicSpinningCloud);
+makeLibraryParticleForces(basicSpinningCloud);
 
 // ************************************************************************* //

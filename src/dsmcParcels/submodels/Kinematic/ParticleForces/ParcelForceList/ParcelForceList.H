@@ -18,29 +18,28 @@ Class
 
 Description
     The cloud's particle forces as the parcels call them: the interface of
-    ParticleForceList (calcCoupled, calcNonCoupled, massEff).  When every
-    force selected in the cloud's particleForces is one of the forces of
-    Tanaka et al. in this library (MorsiAlexanderDrag, totalPressureGradient,
-    MagnusLift, SaffmanLift, weight; Eq. 3-7) and the cloud is on its fast
-    paths (generalPaths false, the default), they are evaluated without
-    virtual dispatch; otherwise each call is ParticleForceList's.
+    ParticleForceList (calcCoupled, calcNonCoupled, massEff).  Every force
+    of this library (libraryParticleForces.H) is called directly, by its
+    class name, instead of through ParticleForceList's virtual calls.
 
-    ParticleForceList::calcCoupled, calcNonCoupled and massEff each loop
-    over all forces with a virtual call per force; each call returns its
-    (Su, Sp) pair through memory, and the reload of that pair stalls (the
-    loops took a sixth of a parcel step on the riser).  Here each force is
-    called by its class name (a direct, inlinable call) in the list's order,
-    and the forces that contribute nothing to a sum (the base class's zero
-    calcCoupled, calcNonCoupled or massAdd, which none of these forces
-    overrides but one of the two) are not added.  Adding an exact zero to a
-    sum that starts at +0 leaves it unchanged to the bit, so the results
-    are those of ParticleForceList to the last bit (checked by
-    tests/test_performance_paths.py against generalPaths true).
+    Why: ParticleForceList::calcCoupled, calcNonCoupled and massEff each
+    loop over all forces with a virtual call per force, and each call
+    returns its (Su, Sp) pair through memory, where its reload stalls.  A
+    direct call is inlined and its pair stays in registers.  A force is
+    called only for the sums it contributes to (its class overrides
+    calcCoupled, calcNonCoupled or massAdd; the base class's adds an exact
+    zero), in the list's order; adding an exact zero to a sum that starts
+    at +0 leaves it unchanged, so the sums are ParticleForceList's to the
+    last bit (tests/test_performance_paths.py holds them to it).
+
+    ParticleForceList's calls are taken instead on the cloud's general
+    paths, or where a selected force is not one of the library's (one of
+    OpenFOAM's, or one of a library loaded at run time): reason() says
+    why, for the cloud's log.
 
     Valid while the list's calcCoupled/calcNonCoupled flags are on, as they
     are for KinematicCloud-derived clouds that do not switch them (MPPIC and
-    spray clouds do; the spinning cloud does not).  Any other force in the
-    list: the calls are ParticleForceList's.
+    spray clouds do; the spinning cloud does not).
 
 \*---------------------------------------------------------------------------*/
 
@@ -48,17 +47,18 @@ Description
 #define ParcelForceList_H
 
 #include "ParticleForceList.H"
-#include "MorsiAlexanderDragForce.H"
-#include "TotalPressureGradientForce.H"
-#include "MagnusLiftForce.H"
-#include "SaffmanLiftForce.H"
-#include "WeightForce.H"
+#include "libraryParticleForces.H"
+#include <type_traits>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+/*---------------------------------------------------------------------------*\
+                       Class ParcelForceList Declaration
+\*---------------------------------------------------------------------------*/
 
 template<class CloudType>
 class ParcelForceList
@@ -67,26 +67,57 @@ class ParcelForceList
 
         typedef typename CloudType::parcelType parcelType;
         typedef typename parcelType::trackingData trackingData;
+        typedef ParticleForce<CloudType> forceType;
 
-        typedef MorsiAlexanderDragForce<CloudType> dragType;
-        typedef TotalPressureGradientForce<CloudType> pressureGradientType;
-        typedef MagnusLiftForce<CloudType> magnusType;
-        typedef SaffmanLiftForce<CloudType> saffmanType;
-        typedef WeightForce<CloudType> weightType;
-
+        //- The library's forces, one kind each
         enum class kind : unsigned char
         {
-            drag,
-            pressureGradient,
-            magnus,
-            saffman
+            #define libraryForceKind(Force, CloudType) Force,
+            forAllLibraryParticleForces(libraryForceKind, CloudType)
+            #undef libraryForceKind
         };
 
-        struct coupledForce
+        //- A force of the list and its kind
+        struct entry
         {
             kind k;
-            const ParticleForce<CloudType>* force;
+            const forceType* force;
         };
+
+        //- The class of a force declares its own member: &Force::member
+        //  is then not &ParticleForce::member (of another type)
+        template<class ForceMember, class BaseMember>
+        static constexpr bool declares()
+        {
+            return !std::is_same<ForceMember, BaseMember>::value;
+        }
+
+        //- calcCoupled (coupled) or calcNonCoupled of force f, called
+        //  directly by its class
+        template<bool coupled, class Force>
+        static inline forceSuSp call
+        (
+            const Force& f, const parcelType& p, const trackingData& td,
+            const scalar dt, const scalar mass, const scalar Re,
+            const scalar muc
+        )
+        {
+            return
+                coupled
+              ? f.Force::calcCoupled(p, td, dt, mass, Re, muc)
+              : f.Force::calcNonCoupled(p, td, dt, mass, Re, muc);
+        }
+
+        //- massAdd of force f, called directly by its class
+        template<class Force>
+        static inline scalar addedMass
+        (
+            const Force& f, const parcelType& p, const trackingData& td,
+            const scalar mass
+        )
+        {
+            return f.Force::massAdd(p, td, mass);
+        }
 
 
     // Private data
@@ -94,53 +125,108 @@ class ParcelForceList
         //- The cloud's force list
         const ParticleForceList<CloudType>& forces_;
 
-        //- The forces are called directly (all are Tanaka et al.'s)
-        bool direct_;
+        //- Why ParticleForceList's calls are taken (empty: they are not)
+        string reason_;
 
-        //- The forces with a coupled part, in the list's order
-        std::vector<coupledForce> coupled_;
-
-        //- The forces with a non-coupled part (weight), in the list's order
-        std::vector<const weightType*> nonCoupled_;
+        //- The forces that contribute to each sum, in the list's order
+        std::vector<entry> coupled_;
+        std::vector<entry> nonCoupled_;
+        std::vector<entry> massAdd_;
 
 
     // Private Member Functions
 
-        //- Fill the direct-call lists; false if a force is not one of them
-        bool setDirect()
+        //- Enter force f of class Force in the sums it contributes to
+        template<class Force>
+        void enter(const kind k, const forceType& f)
         {
-            forAll(forces_, i)
+            if
+            (
+                declares
+                <
+                    decltype(&Force::calcCoupled),
+                    decltype(&forceType::calcCoupled)
+                >()
+            )
             {
-                const ParticleForce<CloudType>& f = forces_[i];
+                coupled_.push_back({k, &f});
+            }
+            if
+            (
+                declares
+                <
+                    decltype(&Force::calcNonCoupled),
+                    decltype(&forceType::calcNonCoupled)
+                >()
+            )
+            {
+                nonCoupled_.push_back({k, &f});
+            }
+            if
+            (
+                declares
+                <
+                    decltype(&Force::massAdd),
+                    decltype(&forceType::massAdd)
+                >()
+            )
+            {
+                massAdd_.push_back({k, &f});
+            }
+        }
 
-                if (isType<dragType>(f))
-                {
-                    coupled_.push_back({kind::drag, &f});
+        //- Enter force f if it is one of the library's; false if not
+        bool enter(const forceType& f)
+        {
+            #define enterForce(Force, CloudType)                              \
+                if (isType<Force<CloudType>>(f))                              \
+                {                                                             \
+                    enter<Force<CloudType>>(kind::Force, f);                  \
+                    return true;                                              \
                 }
-                else if (isType<pressureGradientType>(f))
+            forAllLibraryParticleForces(enterForce, CloudType)
+            #undef enterForce
+            return false;
+        }
+
+        //- ParticleForceList::calcCoupled (coupled) or calcNonCoupled
+        template<bool coupled>
+        inline forceSuSp sum
+        (
+            const parcelType& p,
+            const trackingData& td,
+            const scalar dt,
+            const scalar mass,
+            const scalar Re,
+            const scalar muc
+        ) const
+        {
+            if (!direct())
+            {
+                return
+                    coupled
+                  ? forces_.calcCoupled(p, td, dt, mass, Re, muc)
+                  : forces_.calcNonCoupled(p, td, dt, mass, Re, muc);
+            }
+
+            forceSuSp value(Zero);
+            for (const entry& e : coupled ? coupled_ : nonCoupled_)
+            {
+                switch (e.k)
                 {
-                    coupled_.push_back({kind::pressureGradient, &f});
-                }
-                else if (isType<magnusType>(f))
-                {
-                    coupled_.push_back({kind::magnus, &f});
-                }
-                else if (isType<saffmanType>(f))
-                {
-                    coupled_.push_back({kind::saffman, &f});
-                }
-                else if (isType<weightType>(f))
-                {
-                    nonCoupled_.push_back(&static_cast<const weightType&>(f));
-                }
-                else
-                {
-                    coupled_.clear();
-                    nonCoupled_.clear();
-                    return false;
+                    #define addForce(Force, CloudType)                        \
+                        case kind::Force:                                     \
+                            value += call<coupled>                            \
+                            (                                                 \
+                                static_cast<const Force<CloudType>&>(*e.force), \
+                                p, td, dt, mass, Re, muc                      \
+                            );                                                \
+                            break;
+                    forAllLibraryParticleForces(addForce, CloudType)
+                    #undef addForce
                 }
             }
-            return true;
+            return value;
         }
 
 
@@ -148,18 +234,35 @@ public:
 
     // Constructors
 
-        //- The cloud's forces, called directly if asked and all are
-        //  Tanaka et al.'s
+        //- The cloud's forces, called directly unless general (the cloud's
+        //  general paths) or a force is not one of the library's
         ParcelForceList
         (
             const ParticleForceList<CloudType>& forces,
-            const bool direct
+            const bool general
         )
         :
-            forces_(forces),
-            direct_(false)
+            forces_(forces)
         {
-            direct_ = direct && setDirect();
+            if (general)
+            {
+                reason_ = "the cloud's general paths (generalPaths true)";
+                return;
+            }
+            forAll(forces_, i)
+            {
+                if (!enter(forces_[i]))
+                {
+                    reason_ =
+                        string(forces_[i].type())
+                      + " is not one of this library's forces, which alone"
+                        " are called directly";
+                    coupled_.clear();
+                    nonCoupled_.clear();
+                    massAdd_.clear();
+                    return;
+                }
+            }
         }
 
 
@@ -168,87 +271,36 @@ public:
         //- The forces are called directly
         bool direct() const
         {
-            return direct_;
+            return reason_.empty();
+        }
+
+        //- Why they are not (empty where they are)
+        const string& reason() const
+        {
+            return reason_;
         }
 
         //- ParticleForceList::calcCoupled
         inline forceSuSp calcCoupled
         (
-            const parcelType& p,
-            const trackingData& td,
-            const scalar dt,
-            const scalar mass,
-            const scalar Re,
-            const scalar muc
+            const parcelType& p, const trackingData& td, const scalar dt,
+            const scalar mass, const scalar Re, const scalar muc
         ) const
         {
-            if (!direct_)
-            {
-                return forces_.calcCoupled(p, td, dt, mass, Re, muc);
-            }
-
-            forceSuSp value(Zero);
-
-            for (const coupledForce& cf : coupled_)
-            {
-                switch (cf.k)
-                {
-                    case kind::drag:
-                        value +=
-                            static_cast<const dragType&>(*cf.force)
-                           .dragType::calcCoupled(p, td, dt, mass, Re, muc);
-                        break;
-                    case kind::pressureGradient:
-                        value +=
-                            static_cast<const pressureGradientType&>(*cf.force)
-                           .pressureGradientType::calcCoupled
-                            (
-                                p, td, dt, mass, Re, muc
-                            );
-                        break;
-                    case kind::magnus:
-                        value +=
-                            static_cast<const magnusType&>(*cf.force)
-                           .magnusType::calcCoupled(p, td, dt, mass, Re, muc);
-                        break;
-                    case kind::saffman:
-                        value +=
-                            static_cast<const saffmanType&>(*cf.force)
-                           .saffmanType::calcCoupled(p, td, dt, mass, Re, muc);
-                        break;
-                }
-            }
-
-            return value;
+            return sum<true>(p, td, dt, mass, Re, muc);
         }
 
         //- ParticleForceList::calcNonCoupled
         inline forceSuSp calcNonCoupled
         (
-            const parcelType& p,
-            const trackingData& td,
-            const scalar dt,
-            const scalar mass,
-            const scalar Re,
-            const scalar muc
+            const parcelType& p, const trackingData& td, const scalar dt,
+            const scalar mass, const scalar Re, const scalar muc
         ) const
         {
-            if (!direct_)
-            {
-                return forces_.calcNonCoupled(p, td, dt, mass, Re, muc);
-            }
-
-            forceSuSp value(Zero);
-
-            for (const weightType* w : nonCoupled_)
-            {
-                value += w->weightType::calcNonCoupled(p, td, dt, mass, Re, muc);
-            }
-
-            return value;
+            return sum<false>(p, td, dt, mass, Re, muc);
         }
 
-        //- ParticleForceList::massEff (none of these forces adds mass)
+        //- ParticleForceList::massEff
         inline scalar massEff
         (
             const parcelType& p,
@@ -256,7 +308,29 @@ public:
             const scalar mass
         ) const
         {
-            return direct_ ? mass : forces_.massEff(p, td, mass);
+            if (!direct())
+            {
+                return forces_.massEff(p, td, mass);
+            }
+
+            scalar massEff = mass;
+            for (const entry& e : massAdd_)
+            {
+                switch (e.k)
+                {
+                    #define addMass(Force, CloudType)                         \
+                        case kind::Force:                                     \
+                            massEff += addedMass                              \
+                            (                                                 \
+                                static_cast<const Force<CloudType>&>(*e.force), \
+                                p, td, mass                                   \
+                            );                                                \
+                            break;
+                    forAllLibraryParticleForces(addMass, CloudType)
+                    #undef addMass
+                }
+            }
+            return massEff;
         }
 };
 
