@@ -113,3 +113,27 @@ def test_halves_are_one_ranks_share(record):
     # the superficial velocity: close to it over a few steps only
     assert data["runs"]["mppic"]["final_mean_gas_velocity_z"] == pytest.approx(
         same["final_mean_gas_velocity_z"], rel=0.03)
+
+
+def test_compare_builds_finds_the_same_bytes_and_a_changed_one(tmp_path):
+    """bench/compare-builds bitwise: a build against itself is bitwise the
+    same on every file its runs write (serial and 2 ranks); a file changed
+    in one run's output is named."""
+    from dsmcparcel.bench.compare import compare_outputs
+
+    build = ROOT / "platforms" / "linux64GccDPInt32Opt"
+    work = tmp_path / "work"
+    command = [sys.executable, str(ROOT / "bench" / "compare-builds"), "bitwise", str(build), str(build),
+               "--models", "none", "--end-time-none", "0.01", "--work", str(work), "--keep"]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=900)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    assert re.search(r"^none +1 rank\(s\): \d+ steps, \d+ files compared: bitwise the same", result.stdout, re.M)
+    assert re.search(r"^none +2 rank\(s\): \d+ steps, \d+ files compared: bitwise the same", result.stdout, re.M)
+
+    old, new = work / "none" / "old-1", work / "none" / "new-1"
+    files, problems = compare_outputs(old, new)
+    assert any(f.parts[0] == "postProcessing" for f in files) and any(f.name == "U" for f in files)
+    assert problems == []
+    changed = next(f for f in files if f.name == "riser.dat")
+    (new / changed).write_text((new / changed).read_text() + "# one more line\n")
+    assert compare_outputs(old, new)[1] == [f"differs: {changed}"]
