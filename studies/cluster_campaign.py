@@ -29,7 +29,7 @@ sys.path.insert(0, str(HERE.parent / "src"))
 from cluster_campaign_study.matrix import (BOX_VARIANTS, DEFAULT_BOX_VARIANTS, DEFAULT_FRACTIONS,  # noqa: E402
                                            MAX_COLLISION_PROBABILITY, PARCELS_PER_CELL, SIZES, STUDY, campaign_specs)
 from cluster_campaign_study.results import write_results  # noqa: E402
-from dsmcparcel.sweep import SweepError, add_matrix_arguments, interrupted, run_matrix  # noqa: E402
+from dsmcparcel.sweep import SweepError, add_matrix_arguments, interrupted, run_matrix_as_asked  # noqa: E402
 
 RUNS = HERE.parent / "run" / STUDY
 RESULTS = HERE / "results" / STUDY
@@ -86,10 +86,7 @@ def main(argv: list[str] | None = None) -> int:
             sizes, fractions, {} if args.no_grid_variants else None, _box_variants(args, sizes),
             relaxation_times=args.relaxation_times, parcels_per_cell=args.parcels_per_cell,
             max_collision_probability=args.max_collision_probability, cells=args.cells)
-        if not args.analyse:
-            run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
-                       cheapest_first=args.cheapest_first, only=args.only,
-                       progress_interval=args.progress_interval, say=lambda line: print(line, flush=True))
+        run_matrix_as_asked(STUDY, specs, args, say=lambda line: print(line, flush=True))
     except KeyboardInterrupt:
         return interrupted(STUDY)
     except SweepError as error:

@@ -21,9 +21,10 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent / "src"))
 
+from cluster_size_study.results import write_results  # noqa: E402
 from cluster_size_study.matrix import (CELLS, END_TIME, FILTER_WIDTHS, HEIGHT, STUDY, WIDTH,  # noqa: E402
                                       filter_label, parse_widths, study_specs)
-from dsmcparcel.sweep import SweepError, add_matrix_arguments, interrupted, run_matrix  # noqa: E402
+from dsmcparcel.sweep import SweepError, add_matrix_arguments, interrupted, run_matrix_as_asked  # noqa: E402
 
 RUNS = HERE.parent / "run" / STUDY
 RESULTS = HERE / "results" / STUDY
@@ -52,20 +53,12 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         specs = study_specs(args.cells, args.filter_widths, args.end_time, args.box)
-        if not args.analyse:
-            run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
-                       cheapest_first=args.cheapest_first, only=args.only,
-                       progress_interval=args.progress_interval, say=say)
+        run_matrix_as_asked(STUDY, specs, args, say=say)
     except KeyboardInterrupt:
         return interrupted(STUDY)
     except SweepError as error:
         print(error, file=sys.stderr)
         return 2
-    try:
-        from cluster_size_study.results import write_results
-    except ImportError:
-        say(f"{STUDY}: no results writer yet; the runs are in {args.runs}")
-        return 0
     write_results(specs, args.runs, args.results, say=say)
     return 0
 

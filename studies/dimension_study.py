@@ -24,7 +24,7 @@ sys.path.insert(0, str(HERE.parent / "src"))
 
 from dimension_comparison_study.matrix import CELL, HEIGHT, PARCELS_PER_CELL, STUDY, WIDTH, dimension_specs  # noqa: E402
 from dimension_comparison_study.results import write_results  # noqa: E402
-from dsmcparcel.sweep import SweepError, add_matrix_arguments, interrupted, run_matrix  # noqa: E402
+from dsmcparcel.sweep import SweepError, add_matrix_arguments, interrupted, run_matrix_as_asked  # noqa: E402
 
 RUNS = HERE.parent / "run" / STUDY
 RESULTS = HERE / "results" / STUDY
@@ -51,10 +51,7 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         specs = dimension_specs(args.relaxation_times, args.cell, args.width, args.height, args.parcels_per_cell)
-        if not args.analyse:
-            run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
-                       cheapest_first=args.cheapest_first, only=args.only,
-                       progress_interval=args.progress_interval, say=say)
+        run_matrix_as_asked(STUDY, specs, args, say=say)
     except KeyboardInterrupt:
         return interrupted(STUDY)
     except (SweepError, ValueError) as error:

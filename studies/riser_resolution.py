@@ -29,7 +29,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent / "src"))
 
-from dsmcparcel.sweep import SweepError, add_matrix_arguments, interrupted, run_matrix  # noqa: E402
+from dsmcparcel.sweep import SweepError, add_matrix_arguments, interrupted, run_matrix_as_asked  # noqa: E402
 from riser_resolution_study.matrix import AXES, DEFAULT_VALUES, FIG2_BOX_VALUES, STUDY, study_specs  # noqa: E402
 from riser_resolution_study.results import write_results  # noqa: E402
 
@@ -73,11 +73,7 @@ def main(argv: list[str] | None = None) -> int:
         fig2_box_axes = dict(args.fig2_box_axis) if args.fig2_box_axis else None
         specs, along = study_specs(axes, end_time=args.end_time, write_interval=args.write_interval,
                                    snapshot_interval=args.snapshot_interval, fig2_box_axes=fig2_box_axes)
-        if not args.analyse:
-            run_matrix(STUDY, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
-                       cheapest_first=args.cheapest_first, only=args.only,
-                       progress_interval=args.progress_interval,
-                       say=lambda line: print(line, flush=True))
+        run_matrix_as_asked(STUDY, specs, args, say=lambda line: print(line, flush=True))
     except KeyboardInterrupt:
         return interrupted(STUDY)
     except SweepError as error:

@@ -29,6 +29,7 @@ from .runs import (Progress, RunError, RunSpec, committed_record, committed_resu
                    run_state, same_run)
 
 __all__ = ["MATRIX_RECORD", "SweepError", "add_matrix_arguments", "check_matrix", "estimated_cost", "interrupted",
+           "run_matrix_as_asked",
            "run_matrix"]
 
 MATRIX_RECORD = "matrix.json"
@@ -251,3 +252,14 @@ def run_matrix(
             raise
         pool.shutdown()
     return {s.name: records[s.name] for s in specs if s.name in records}
+
+
+def run_matrix_as_asked(study: str, specs: Sequence[RunSpec], args: argparse.Namespace,
+                        say: Callable[[str], None] = print) -> dict[str, dict[str, Any]]:
+    """run_matrix with the options add_matrix_arguments added to a study's command;
+    nothing is run with --analyse (the records are then those already finished: none here)."""
+    if args.analyse:
+        return {}
+    return run_matrix(study, specs, args.results, args.runs, ranks=args.ranks, jobs=args.jobs,
+                      cheapest_first=args.cheapest_first, only=args.only,
+                      progress_interval=args.progress_interval, say=say)
