@@ -51,7 +51,7 @@ License
                 << "The mesh must be periodic in every solution direction: "
                 << "no cyclic patch pair across direction " << label(d)
                 << " (constant/polyMesh/boundary). dsmcParcelFoam solves "
-                << "the doubly periodic riser of seed 000 (Fig. 1)."
+                << "the doubly periodic riser of Tanaka et al. (Fig. 1)."
                 << exit(FatalError);
         }
     }

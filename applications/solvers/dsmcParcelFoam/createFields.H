@@ -14,10 +14,10 @@ License
     License in the LICENSE file.
 \*---------------------------------------------------------------------------*/
 
-// Gas properties (seed 000 Table 1) and the riser's driving conditions
+// Gas properties (Table 1 of Tanaka et al.) and the riser's driving conditions
 #include "createGasProperties.H"
 
-// Constant superficial gas velocity along -g (seed 000 Sec. 3.1)
+// Constant superficial gas velocity along -g (Sec. 3.1 of Tanaka et al.)
 if (!gasProperties.found("superficialVelocity"))
 {
     FatalIOErrorInFunction(gasProperties)

@@ -17,7 +17,7 @@ Application
     dsmcParcelFoam
 
 Description
-    Transient solver for the gas-solid riser of Tanaka et al. (seed 000):
+    Transient solver for the gas-solid riser of Tanaka et al.:
     a cloud of spinning parcels (basicSpinningCloud: forces Eq. 3-7, torque
     Eq. 8, DSMC collisions Eq. 1-2 and 9-13 as its stochastic collision
     model) two-way coupled with an inviscid, incompressible,

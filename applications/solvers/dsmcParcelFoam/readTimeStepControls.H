@@ -19,7 +19,7 @@ License
 //   maxCollisionProbability     largest mean collision probability of a
 //                               parcel per step, nu dt, i.e. the step as a
 //                               fraction of the local mean free time
-//                               (seed 000 Sec. 3.1); only with collisions
+//                               (Sec. 3.1 of Tanaka et al.); only with collisions
 //   maxDeltaTByRelaxationTime   step over the smallest Stokes relaxation
 //                               time; 0 (default) = off, since the
 //                               analytical integration is exact for any

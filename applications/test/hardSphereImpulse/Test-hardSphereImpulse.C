@@ -17,7 +17,7 @@ Application
     Test-hardSphereImpulse
 
 Description
-    Drives Foam::HardSphereImpulse (seed 000, Eq. 9-13) directly for the
+    Drives Foam::HardSphereImpulse (Eq. 9-13 of Tanaka et al.) directly for the
     single-collision tests (tests/test_dsmc_impulse.py). It compiles the
     library's own HardSphereImpulse.C, so it tests the same code.
 

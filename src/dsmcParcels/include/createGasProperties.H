@@ -14,7 +14,7 @@ License
     License in the LICENSE file.
 \*---------------------------------------------------------------------------*/
 
-// Gas properties of constant/gasProperties (seed 000 Table 1: air at room
+// Gas properties of constant/gasProperties (Table 1 of Tanaka et al.: air at room
 // conditions) and the uniform gas fields rhoc, muc, shared by dsmcParcelFoam
 // and dsmcCloudFoam:
 //   rhoGas  [kg/m3]    muGas  [Pa s]    both positive

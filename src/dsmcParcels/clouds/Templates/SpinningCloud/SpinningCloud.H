@@ -17,7 +17,7 @@ Class
     Foam::SpinningCloud
 
 Description
-    The cloud of seed 000: the fluid torque on the spin of SpinningParcels
+    The cloud of Tanaka et al.: the fluid torque on the spin of SpinningParcels
     (Eq. 8), the parcels' forces through one list (ParcelForceList), and the
     parcel-level quantities the coupled solver needs each step, all from
     the step's one pass of sums of the tracking layer below it

@@ -18,7 +18,7 @@ Class
 
 Description
     Kinematic parcel with an angular velocity, moving in 3D inside a flow of
-    reduced dimension (Tanaka et al., seed 000, Sec. 2.1.1).
+    reduced dimension (Tanaka et al., Sec. 2.1.1).
 
     - The velocity keeps all three components on a 2D (one cell thick,
       empty-patched) mesh, like a molecule of a 2D DSMC gas: the component

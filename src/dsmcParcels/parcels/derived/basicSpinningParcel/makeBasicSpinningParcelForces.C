@@ -15,7 +15,7 @@ License
 -------------------------------------------------------------------------------
 Description
     Particle forces for the spinning cloud: OpenFOAM's own and the forces of
-    seed 000 (Eq. 3-7), and a packing stress for dense scenes.
+    Tanaka et al. (Eq. 3-7), and a packing stress for dense scenes.
 
 \*---------------------------------------------------------------------------*/
 

@@ -15,7 +15,7 @@ License
 -------------------------------------------------------------------------------
 Description
     Stochastic (DSMC) collision models for the spinning cloud:
-    none, modifiedNanbu (seed 000 Eq. 1-2) and noTimeCounter (Bird), both
+    none, modifiedNanbu (Eq. 1-2 of Tanaka et al.) and noTimeCounter (Bird), both
     with the hard-sphere impulse of Eq. 9-13.
 
 \*---------------------------------------------------------------------------*/

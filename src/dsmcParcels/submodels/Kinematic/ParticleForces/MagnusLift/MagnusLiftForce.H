@@ -17,7 +17,7 @@ Class
     Foam::MagnusLiftForce
 
 Description
-    Magnus lift on a spinning particle, the second term of seed 000 Eq. 4
+    Magnus lift on a spinning particle, the second term of Eq. 4 of Tanaka et al.
     with Eq. 5-6:
 
         F_M = 1/2 rho_f |u_R| A C_L (u_R x omega_R)/|omega_R|

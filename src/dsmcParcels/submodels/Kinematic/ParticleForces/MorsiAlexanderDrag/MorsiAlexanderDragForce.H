@@ -18,7 +18,7 @@ Class
 
 Description
     Drag on a single sphere with the standard drag curve of Morsi and
-    Alexander (1972), the first term of seed 000's Eq. 4:
+    Alexander (1972), the first term of Eq. 4 of Tanaka et al.:
 
         F_D = 1/2 rho_f |u_R| A C_D u_R,   C_D = a1 + a2/Re + a3/Re^2
 

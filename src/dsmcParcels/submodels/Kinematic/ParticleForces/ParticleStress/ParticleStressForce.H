@@ -19,7 +19,7 @@ Class
 Description
     Inter-particle (packing) stress for dense suspensions, not part of seed
     000: DSMC has no excluded volume, so without it clusters can pack a
-    cell beyond random close packing (seed 001's scene at solid fraction
+    cell beyond random close packing (the 389-particle scene of Ma et al. 2009 at solid fraction
     0.245 does).  The particle-phase stress tau(alpha) of one of OpenFOAM's
     MPPIC particle stress models (exponential, HarrisCrighton, Lun) acts on
     every parcel as in Snider's MP-PIC (2001):

@@ -17,7 +17,7 @@ Class
     Foam::SaffmanLiftForce
 
 Description
-    Saffman (1965) lift due to the gas velocity gradient, seed 000 Eq. 7,
+    Saffman (1965) lift due to the gas velocity gradient, Eq. 7 of Tanaka et al.,
     horizontal component only:
 
         F_LGy = 1.62 u_Rz d^2 sqrt(rho_f mu) (du_Rz/dy)/sqrt(|du_Rz/dy|)

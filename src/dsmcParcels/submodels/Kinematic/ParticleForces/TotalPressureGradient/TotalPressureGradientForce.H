@@ -18,7 +18,7 @@ Class
 
 Description
     Force of the gas pressure gradient on the particle volume, the first
-    term of seed 000 Eq. 3:
+    term of Eq. 3 of Tanaka et al.:
 
         F = -(pi/6) d^3 grad(p)
 

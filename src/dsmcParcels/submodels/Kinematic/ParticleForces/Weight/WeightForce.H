@@ -17,7 +17,7 @@ Class
     Foam::WeightForce
 
 Description
-    Weight of the particle, the last term of seed 000 Eq. 3: F = m g.
+    Weight of the particle, the last term of Eq. 3 of Tanaka et al.: F = m g.
     Unlike OpenFOAM's gravity force it has no buoyancy factor
     (1 - rho_f/rho_p): buoyancy comes from totalPressureGradient, which
     sees the hydrostatic part of the real pressure.

@@ -251,7 +251,7 @@ void Foam::DSMCCollision<CloudType>::diagnostics
             filePtr_.reset(new OFstream(dir/"collisions.dat"));
             OFstream& os = filePtr_();
             os  << "# " << this->modelType()
-                << " collision statistics per step; P_i of seed 000 Eq. 1,"
+                << " collision statistics per step; P_i of Eq. 1 of Tanaka et al.,"
                 << " nEvents = particle velocity replacements" << nl
                 << "# time dt nParcels nColl nEvents collFreq meanP maxPi"
                 << " maxPpair nSubMax nSubCells nOverflow"

@@ -17,7 +17,7 @@ Class
     Foam::DSMCCollision
 
 Description
-    Common base of the DSMC particle-particle collision stage (seed 000,
+    Common base of the DSMC particle-particle collision stage (Tanaka et al.,
     section 2.1.2, step 2): after the collision-free motion of a step,
     collisions between parcels in the same cell are sampled and velocities
     and spins are replaced (HardSphereImpulse, Eq. 9-13) without moving the

@@ -18,7 +18,7 @@ Class
 
 Description
     Impulsive equations of motion of a binary collision of rigid spheres
-    with restitution and Coulomb friction (seed 000, section 2.1.4,
+    with restitution and Coulomb friction (Tanaka et al., section 2.1.4,
     Tanaka & Tsuji 1991), shared by the DSMC collision schemes
     (modifiedNanbu, noTimeCounter).
 

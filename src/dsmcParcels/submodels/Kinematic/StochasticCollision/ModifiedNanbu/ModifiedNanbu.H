@@ -18,7 +18,7 @@ Class
 
 Description
     Modified Nanbu DSMC collision scheme (Illner & Neunzert 1987; Babovsky
-    1986), seed 000 section 2.1.2.
+    1986), Tanaka et al. section 2.1.2.
 
     For each of the N parcels i in a cell of volume V, the probability that
     (a physical particle of) parcel i collides with one of parcel j within

@@ -17,7 +17,7 @@ Class
     Foam::ViscousTorque
 
 Description
-    Viscous torque against the spin relative to the fluid (seed 000, Eq. 8):
+    Viscous torque against the spin relative to the fluid (Eq. 8 of Tanaka et al.):
 
         I d(omega)/dt = -C_T (rho_f/2) (d/2)^5 |omega_R| omega_R
         omega_R = omega - 0.5 curl(U)                               (Eq. 5)
