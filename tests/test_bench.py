@@ -1,4 +1,4 @@
-"""bench/riser (issue 7) at a tiny size: every run it offers works and its
+"""bench/riser at a tiny size: every run it offers works and its
 record holds what it prints (the benchmark itself is a script, not a test)."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from dsmcparcel.openfoam import PROJECT_DIR as ROOT
+from conftest import ROOT
 from dsmcparcel.riser import read_riser_parameters
 
 RUNS = ("same", "mppic", "parallel", "halves", "mppic_parallel")
@@ -119,7 +119,8 @@ def test_compare_builds_finds_the_same_bytes_and_a_changed_one(tmp_path):
     """bench/compare-builds bitwise: a build against itself is bitwise the
     same on every file its runs write (serial and 2 ranks); a file changed
     in one run's output is named."""
-    from dsmcparcel.bench.compare import compare_outputs
+    sys.path.insert(0, str(ROOT / "bench"))
+    from riser_bench.compare import compare_outputs
 
     build = ROOT / "platforms" / "linux64GccDPInt32Opt"
     work = tmp_path / "work"

@@ -84,7 +84,7 @@ def test_nanbu_momentum_drift_statistical(tmp_path):
 @pytest.mark.parametrize("model", ["modifiedNanbu", "noTimeCounter"])
 def test_cloud_moments_after_the_collisions_are_those_of_the_parcels(tmp_path, model):
     """The step's sums are taken in the tracking pass, before the collisions, and corrected for
-    each parcel a collision changes (parcelSums::changeMotion): the cloud moments collisions.dat
+    each parcel a collision changes (the accumulators' changedParcel): the cloud moments collisions.dat
     gives for the last step must be those of the parcels written at its end, to round-off.  A
     missing or wrong correction is of the size of one step's collisions: here about 1e-2 of the
     translational energy (e = 0.7) and of the rotational one (friction)."""

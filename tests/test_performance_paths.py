@@ -22,14 +22,14 @@ the collisions of testing every draw.
 from __future__ import annotations
 
 import dataclasses
-import re
 import shutil
 
 import numpy as np
 import pytest
 from foamlib import FoamFile
 
-from dsmcparcel.riser import SEED_FORCES, RiserParameters, write_riser_case
+from dsmcparcel.io import read_positions_file
+from dsmcparcel.riser import TANAKA_FORCES, RiserParameters, write_riser_case
 from dsmcparcel.series import read_collision_series
 from conftest import read_lagrangian, report, run_foam
 
@@ -37,11 +37,7 @@ END = "0.02"
 
 
 def _positions(case, time_name):
-    text = (case / time_name / "lagrangian" / "cloud" / "positions").read_text()
-    rows = re.findall(r"^\(([^()\n]*)\)[ \t]+(\d+)$", text, re.M)
-    xyz = np.array([[float(v) for v in r[0].split()] for r in rows])
-    cells = np.array([int(r[1]) for r in rows])
-    return xyz, cells
+    return read_positions_file(case / time_name / "lagrangian" / "cloud" / "positions")
 
 
 def _write_exact_case(case, params: RiserParameters) -> None:
@@ -59,7 +55,7 @@ def _write_exact_case(case, params: RiserParameters) -> None:
 FAST_PATH_CASE = RiserParameters(
     ny=10, nz=10, parcels=3000, width=0.025, height=0.03125, end_time=float(END),
     write_interval=float(END), delta_t=2e-4, fluctuation_velocity=0.3,
-    forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
+    forces=TANAKA_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
 )
 
 
@@ -146,7 +142,7 @@ def test_nanbu_draws_above_the_bound_skip_only_what_cannot_collide(tmp_path):
     params = RiserParameters(
         ny=6, nz=6, parcels=4000, width=0.025, height=0.03125, end_time=0.01,
         write_interval=0.01, delta_t=5e-4, fluctuation_velocity=1.0,
-        forces=SEED_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
+        forces=TANAKA_FORCES, torque_model="viscousTorque", collision_model="modifiedNanbu",
     )
     skip, every = tmp_path / "skip", tmp_path / "every"
     _write_exact_case(skip, params)
@@ -188,7 +184,7 @@ def test_parcel_reordering_changes_only_round_off(tmp_path):
     params = RiserParameters(
         ny=10, nz=10, parcels=3000, width=0.025, height=0.03125, end_time=float(END),
         write_interval=float(END), delta_t=2e-4, fluctuation_velocity=0.3,
-        forces=SEED_FORCES, torque_model="viscousTorque", collision_model="none",
+        forces=TANAKA_FORCES, torque_model="viscousTorque", collision_model="none",
     )
     cases = {name: tmp_path / name for name in ("never", "every", "default")}
     _write_exact_case(cases["never"], params)

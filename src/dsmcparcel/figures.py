@@ -1,4 +1,5 @@
-"""PNG figures equivalent to seed 000 Figs. 2-6 and seed 001's slip history.
+"""PNG figures equivalent to Figs. 2-6 of Tanaka et al. and to the slip history of
+Ma et al. 2009.
 
 matplotlib's object-oriented API with the Agg canvas: no display, no pyplot
 state, and the image is exactly ``size_px`` pixels (figure inches x dpi, no
@@ -29,13 +30,15 @@ __all__ = [
     "cluster_size_vs_solid_fraction",
     "flow_field",
     "histogram",
+    "new_figure",
     "particle_size_comparison",
+    "save_figure",
     "slip_history",
     "solid_fraction_maps",
 ]
 
 Extent = tuple[float, float, float, float]  # (y0, y1, z0, z1) in m
-SOLID_COLOURS = "Greys"  # dense = dark, as in the seed's grey-scale maps
+SOLID_COLOURS = "Greys"  # dense = dark, as in Tanaka et al.'s grey-scale maps
 SHAPE_COLOURS = {"V": "tab:green", "inverse-V": "tab:orange", "other": "tab:gray"}
 SHAPE_MARKS = {"V": "V", "inverse-V": "Λ", "other": ""}
 
@@ -60,14 +63,16 @@ class RunPoint:
     particle_diameter: float = math.nan  # groups the runs by colour
 
 
-def _figure(size_px: tuple[int, int], dpi: int) -> Figure:
+def new_figure(size_px: tuple[int, int], dpi: int) -> Figure:
+    """A figure of ``size_px`` pixels at ``dpi``, drawn without a display, laid out by matplotlib."""
     width, height = size_px
     figure = Figure(figsize=(width / dpi, height / dpi), dpi=dpi, layout="constrained")
     FigureCanvasAgg(figure)
     return figure
 
 
-def _save(figure: Figure, path: Path | str, dpi: int) -> Path:
+def save_figure(figure: Figure, path: Path | str, dpi: int) -> Path:
+    """``figure`` as a PNG at ``path`` (its folder made if need be); returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(path, dpi=dpi, format="png")
@@ -112,7 +117,7 @@ def solid_fraction_maps(
         aspect = (extent[3] - extent[2]) / (extent[1] - extent[0])
         panel = (1600 - 180) / len(fields)
         size_px = (1600, int(np.clip(panel * aspect + 150, 320, 1400)))
-    figure = _figure(size_px, dpi)
+    figure = new_figure(size_px, dpi)
     axes = figure.subplots(1, len(fields), squeeze=False)[0]
     vmax = _solid_limit(fields)
     for ax, alphap, time in zip(axes, fields, times, strict=True):
@@ -124,7 +129,7 @@ def solid_fraction_maps(
     figure.colorbar(image, ax=list(axes), label=r"solid volume fraction $\alpha_p$", shrink=0.8)
     if title:
         figure.suptitle(title)
-    return _save(figure, path, dpi)
+    return save_figure(figure, path, dpi)
 
 
 def _block_mean(values: np.ndarray, weights: np.ndarray, block: int) -> np.ndarray:
@@ -166,7 +171,7 @@ def flow_field(
     if size_px is None:
         aspect = (extent[3] - extent[2]) / (extent[1] - extent[0])
         size_px = (900, int(np.clip(700 * aspect + 160, 400, 1400)))
-    figure = _figure(size_px, dpi)
+    figure = new_figure(size_px, dpi)
     ax = figure.subplots()
     image = _map(ax, alphap, extent, _solid_limit([alphap]))
     figure.colorbar(image, ax=ax, label=r"solid volume fraction $\alpha_p$", shrink=0.8)
@@ -210,7 +215,7 @@ def flow_field(
     ax.set_ylim(z0, z1)
     if title:
         ax.set_title(title)
-    return _save(figure, path, dpi)
+    return save_figure(figure, path, dpi)
 
 
 def particle_size_comparison(
@@ -225,7 +230,7 @@ def particle_size_comparison(
     (panel widths in proportion to the domain widths)."""
     if not panels:
         raise ValueError("need at least one panel")
-    figure = _figure(size_px, dpi)
+    figure = new_figure(size_px, dpi)
     widths = [p.extent[1] - p.extent[0] for p in panels]
     axes = figure.subplots(1, len(panels), squeeze=False, gridspec_kw={"width_ratios": widths})[0]
     vmax = _solid_limit([p.alphap for p in panels])
@@ -236,7 +241,7 @@ def particle_size_comparison(
     figure.colorbar(image, ax=list(axes), label=r"solid volume fraction $\alpha_p$", shrink=0.8)
     if title:
         figure.suptitle(title)
-    return _save(figure, path, dpi)
+    return save_figure(figure, path, dpi)
 
 
 def _colour_by_diameter(runs: Sequence[RunPoint]) -> dict[float, str]:
@@ -246,7 +251,7 @@ def _colour_by_diameter(runs: Sequence[RunPoint]) -> dict[float, str]:
 
 
 def _size_range(ax, x: float, sizes: np.ndarray, colour: str, label: str | None) -> None:
-    """The seed's Figs. 5-6 give ranges: a bar from smallest to largest, median marked."""
+    """Tanaka et al.'s Figs. 5-6 give ranges: a bar from smallest to largest, median marked."""
     ax.vlines(x, sizes.min(), sizes.max(), color=colour, linewidth=2.5, alpha=0.7)
     ax.plot([x], [np.median(sizes)], "o", color=colour, label=label)
 
@@ -255,7 +260,7 @@ def cluster_size_vs_solid_fraction(
     runs: Sequence[RunPoint], path: Path | str, *, size_px: tuple[int, int] = (800, 600), dpi: int = 100
 ) -> Path:
     """Fig. 5: the range of d_cl of each run against its mean solid volume fraction."""
-    figure = _figure(size_px, dpi)
+    figure = new_figure(size_px, dpi)
     ax = figure.subplots()
     colours = _colour_by_diameter(runs)
     labelled: set[float] = set()
@@ -276,7 +281,7 @@ def cluster_size_vs_solid_fraction(
     if any(np.size(r.sizes) for r in runs):
         ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
-    return _save(figure, path, dpi)
+    return save_figure(figure, path, dpi)
 
 
 def cluster_size_vs_relaxation_distance(
@@ -288,8 +293,8 @@ def cluster_size_vs_relaxation_distance(
     dpi: int = 100,
 ) -> Path:
     """Fig. 6: d_cl ranges against l_R = v_t^2/g (Eq. 18-19), log-log, with the fitted
-    power law, its 1-sigma band and the seed's slope 0.5 for reference."""
-    figure = _figure(size_px, dpi)
+    power law, its 1-sigma band and Tanaka et al.'s slope 0.5 for reference."""
+    figure = new_figure(size_px, dpi)
     ax = figure.subplots()
     colours = _colour_by_diameter(runs)
     shown = [r for r in runs if np.size(r.sizes) and math.isfinite(r.relaxation_distance)]
@@ -305,14 +310,14 @@ def cluster_size_vs_relaxation_distance(
             exponent = rf"{fit.exponent:.2f} \pm {fit.exponent_error:.2f}"
             ax.plot(x, fit(x), "k-", label=rf"$d_{{cl}} = {fit.prefactor:.3g}\,l_R^{{{exponent}}}$")
         anchor = np.exp(np.mean([np.log(np.median(r.sizes)) for r in shown]))
-        ax.plot(x, anchor * (x / np.exp(np.mean(np.log(l_r)))) ** 0.5, "k:", label="slope 0.5 (seed 000)")
+        ax.plot(x, anchor * (x / np.exp(np.mean(np.log(l_r)))) ** 0.5, "k:", label="slope 0.5 (Tanaka et al.)")
         ax.legend(fontsize=8)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(r"relaxation distance $l_R = v_t^2/g$ (m)")
     ax.set_ylabel(r"cluster size $d_{cl}$ (m)")
     ax.grid(True, which="both", alpha=0.3)
-    return _save(figure, path, dpi)
+    return save_figure(figure, path, dpi)
 
 
 def slip_history(
@@ -323,9 +328,9 @@ def slip_history(
     size_px: tuple[int, int] = (1200, 450),
     dpi: int = 100,
 ) -> Path:
-    """Seed 001: slip velocity and clustering degree against time, and slip against
-    clustering degree."""
-    figure = _figure(size_px, dpi)
+    """Slip velocity and clustering degree against time, and slip against clustering
+    degree, as Ma et al. 2009 follow them."""
+    figure = new_figure(size_px, dpi)
     left, right = figure.subplots(1, 2)
     times = series.times
     left.plot(times, series.slip_velocity, "-o", color="tab:red", markersize=3)
@@ -340,7 +345,7 @@ def slip_history(
     right.grid(True, alpha=0.3)
     if title:
         figure.suptitle(title)
-    return _save(figure, path, dpi)
+    return save_figure(figure, path, dpi)
 
 
 def histogram(
@@ -348,7 +353,7 @@ def histogram(
     title: str = "", size_px: tuple[int, int] = (800, 500), dpi: int = 100,
 ) -> Path:  # fmt: skip
     """A histogram of values pooled over the written times of a run; ``empty`` says why there are none."""
-    figure = _figure(size_px, dpi)
+    figure = new_figure(size_px, dpi)
     ax = figure.subplots()
     values = np.asarray(values, dtype=np.float64)
     if values.size:
@@ -359,7 +364,7 @@ def histogram(
     ax.set_ylabel("clusters (all written times)")
     if title:
         ax.set_title(title)
-    return _save(figure, path, dpi)
+    return save_figure(figure, path, dpi)
 
 
 def cluster_size_distribution(

@@ -3,11 +3,11 @@
 Everything is read and analysed first and written only afterwards, so a bad
 input (not a case, no written times, a missing field) stops the report before
 anything is written into any case. Output goes to
-``<case>/postProcessing/report/``: the figures of seed 000 (Figs. 2, 3, 5, 6,
-and 4 when several cases are given), the cluster-size distribution, seed 001's
-slip history, ``report.md`` and ``report.json``.
+``<case>/postProcessing/report/``: the figures of Tanaka et al. (Figs. 2, 3, 5,
+6, and 4 when several cases are given), the cluster-size distribution, the slip
+history as Ma et al. 2009 follow it, ``report.md`` and ``report.json``.
 
-A 3D case (issue 18) is analysed through its y-z sections and its
+A 3D case is analysed through its y-z sections and its
 connected regions (:mod:`dsmcparcel.clusters3d`); its maps show the first
 y-z slice, and two pictures are added: the clusters' isosurface and the
 distribution of their sizes.  The report says which kind it read.
@@ -35,9 +35,12 @@ from .clusters import (
     summarise_run,
 )
 from .clusters3d import analyse_snapshot_3d
+from .correlation import Autocorrelation, CorrelationLengthStatistics, autocorrelation, correlation_length_series
+from .correlation import integral_scale
 from .io import Case, CaseError, Grid, ParticleProperties, Snapshot, entry_number, open_case, read_particle_properties
 from .powerlaw import PowerLawFit, fit_power_law_to_runs
 from .slip import SlipSeries, slip_point, slip_series
+from .solverrun import LOG_NAME, format_duration, read_solver_log
 
 __all__ = [
     "REPORT_DIR",
@@ -50,6 +53,9 @@ __all__ = [
     "compare",
     "make_report",
     "read_particle_properties",
+    "read_summary",
+    "snapshot_clusters",
+    "summary_lines",
     "write_report",
 ]
 
@@ -84,6 +90,9 @@ class CaseAnalysis:
     weight_ratio: float
     properties: ParticleProperties
     notes: list[str] = field(default_factory=list)
+    #: alpha_p's autocorrelation at each time (None where uniform) and its integral scales over the run
+    autocorrelations: list[Autocorrelation | None] = field(default_factory=list)
+    correlation: CorrelationLengthStatistics | None = None
 
     @property
     def mean_solid_fraction(self) -> float:
@@ -105,7 +114,7 @@ class CaseAnalysis:
 
 
 def in_plane(values: np.ndarray, grid: Grid, ix: int = 0) -> np.ndarray:
-    """On a 3D grid a field's y-z slice ``ix`` (the seed's plane); on a 2D grid the field."""
+    """On a 3D grid a field's y-z slice ``ix`` (the plane of Tanaka et al.'s 2D box); on a 2D grid the field."""
     return np.asarray(values)[:, :, ix] if grid.is_3d else np.asarray(values)
 
 
@@ -114,6 +123,15 @@ def _evenly_spaced(names: Sequence[str], count: int) -> list[str]:
         return list(names)
     picks = np.unique(np.round(np.linspace(0, len(names) - 1, max(count, 1))).astype(int))
     return [names[i] for i in picks]
+
+
+def snapshot_clusters(snapshot: Snapshot, grid: Grid, **statistics: Any) -> SnapshotClusters:
+    """The clusters of one snapshot as the report finds them: on a 2D grid analyse_snapshot, on a
+    3D one the y-z sections and the connected regions (analyse_snapshot_3d); ``statistics`` are
+    their keyword arguments (time, parcels_per_cell, weight_ratio, options)."""
+    if grid.is_3d:
+        return analyse_snapshot_3d(snapshot.alphap, grid.dx, grid.dy, grid.dz, snapshot.Up[..., 2], **statistics)
+    return analyse_snapshot(snapshot.alphap, grid.dy, grid.dz, snapshot.Up[..., 2], **statistics)
 
 
 def analyse_case(
@@ -152,6 +170,7 @@ def analyse_case(
     map_times = set(_evenly_spaced(times, options.n_maps))
     maps: list[tuple[float, np.ndarray]] = []
     snapshots: list[SnapshotClusters] = []
+    autocorrelations: list[Autocorrelation | None] = []
     points = []
     snapshot = None
     show_bar = options.progress
@@ -160,12 +179,9 @@ def analyse_case(
         snapshot = case.snapshot(tname)
         statistics = dict(time=snapshot.time, parcels_per_cell=parcels_per_cell if parcels_per_cell > 0 else None,
                           weight_ratio=weight_ratio, options=options.clusters)
-        if grid.is_3d:
-            found = analyse_snapshot_3d(snapshot.alphap, grid.dx, grid.dy, grid.dz, snapshot.Up[..., 2],
-                                        **statistics)
-        else:
-            found = analyse_snapshot(snapshot.alphap, grid.dy, grid.dz, snapshot.Up[..., 2], **statistics)
+        found = snapshot_clusters(snapshot, grid, **statistics)
         snapshots.append(found)
+        autocorrelations.append(autocorrelation(snapshot.alphap))
         points.append(slip_point(snapshot.time, snapshot.alphap, snapshot.alphac, snapshot.U, snapshot.Up, found))
         if tname in map_times:
             maps.append((snapshot.time, in_plane(snapshot.alphap, grid)))
@@ -193,6 +209,8 @@ def analyse_case(
         weight_ratio=weight_ratio,
         properties=read_particle_properties(case, diameter, terminal_velocity_override),
         notes=notes,
+        autocorrelations=autocorrelations,
+        correlation=correlation_length_series([s.time for s in snapshots], autocorrelations, grid.dy, grid.dz),
     )
 
 
@@ -242,14 +260,36 @@ def json_safe(value: Any) -> Any:
     return value
 
 
+def _cluster_table(found: SnapshotClusters) -> dict[str, list[dict[str, Any]]]:
+    """One time's clusters (2D) or connected regions (3D), each with the label that
+    ``dsmcparcel export`` gives its cells."""
+    if found.regions is not None:
+        return {"regions": [
+            {"label": r.label, "shape": r.shape, "n_cells": r.n_cells, "volume": r.volume, "extent": r.extent,
+             "centroid": r.centroid, "mean_solid_fraction": r.mean_solid_fraction, "solid_share": r.solid_share,
+             "mean_particle_velocity_z": r.mean_particle_velocity_z}
+            for r in found.regions]}  # fmt: skip
+    return {"clusters": [
+        {"label": c.label, "shape": c.shape, "n_cells": c.n_cells, "width": c.width, "height": c.height,
+         "centroid_y": c.centroid_y, "centroid_z": c.centroid_z, "mean_solid_fraction": c.mean_solid_fraction,
+         "solid_share": c.solid_share, "mean_particle_velocity_z": c.mean_particle_velocity_z}
+        for c in found.clusters]}  # fmt: skip
+
+
 def _time_rows(analysis: CaseAnalysis) -> list[dict[str, Any]]:
     rows = []
-    for found, point in zip(analysis.clusters.snapshots, analysis.slip.points, strict=True):
+    g = analysis.grid
+    for found, point, r in zip(analysis.clusters.snapshots, analysis.slip.points, analysis.autocorrelations,
+                               strict=True):  # fmt: skip
         row = found.summary()
         row.update(
             particle_velocity_z=point.particle_velocity_z,
             gas_velocity_z=point.gas_velocity_z,
             slip_velocity=point.slip_velocity,
+            # this time's alone (m); the summary's are of the autocorrelation averaged over the times
+            correlation_length_across=integral_scale(r.across, g.dy) if r is not None else math.nan,
+            correlation_length_along=integral_scale(r.along, g.dz) if r is not None else math.nan,
+            **_cluster_table(found),
         )
         rows.append(row)
     return rows
@@ -263,8 +303,82 @@ def _summary(analysis: CaseAnalysis) -> dict[str, Any]:
         parcels_per_cell=analysis.parcels_per_cell,
         slip_velocity_second_half_mean=float(np.mean(later)) if later.size else math.nan,
         slip_vs_clustering=analysis.slip.correlation(),
+        correlation_length=analysis.correlation.as_dict() if analysis.correlation is not None else None,
     )
     return summary
+
+
+def _run_span(analysis: CaseAnalysis) -> dict[str, Any]:
+    """The simulated span (every complete write, 0 included) and the solver's wall time from its log."""
+    case = analysis.case
+    log = read_solver_log(case.path / LOG_NAME)
+    return {
+        "start_time": min(case.times),
+        "end_time": max(case.times),
+        "solver_log": LOG_NAME if log is not None else None,
+        "solver_wall_time": log.wall_time if log is not None and log.sessions else None,
+        "solver_sessions": log.sessions if log is not None else 0,
+    }
+
+
+def _g(value: Any, scale: float = 1.0) -> str:
+    """A summary number: three significant digits, or "?" where the report has none."""
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "?"
+    return f"{value * scale:.3g}"
+
+
+def summary_lines(document: dict[str, Any], folder: Path | None = None) -> list[str]:
+    """What a run found, in a few lines, from its report.json ``document``:
+    the time span and wall time, the clusters per time, the median d_cl, the
+    slip and the growth of the solid-fraction variance over its random value.
+    With ``folder`` (the report's), the paths of report.md and Fig. 2 follow.
+    report.md opens with the same lines, the Allrun files print them."""
+    summary, rows, run, grid = document["summary"], document["times"], document.get("run") or {}, document["grid"]
+    cells = (f"{grid['nx']} x {grid['ny']} x {grid['nz']}" if document["dimensions"] == 3
+             else f"{grid['ny']} x {grid['nz']}")
+    wall = run.get("solver_wall_time")
+    sessions = run.get("solver_sessions") or 0
+    spent = (f" in {format_duration(wall)} of solver wall time" + (f" ({sessions} starts)" if sessions > 1 else "")
+             if wall is not None else f", the solver's wall time unknown (no {LOG_NAME} with time steps)")
+    first, last = rows[0], rows[-1]
+    sections = " (on the y-z sections)" if document["dimensions"] == 3 else ""
+    lines = [
+        f"{document['label']}: {document['dimensions']}D, {cells} cells, t = {_g(run.get('start_time'))} to "
+        f"{_g(run.get('end_time'))} s simulated{spent}.",
+        f"Clusters per time{sections}: {_g(summary['mean_n_clusters'])} (V {_g(summary['mean_n_V'])}, "
+        f"inverse V {_g(summary['mean_n_inverse_V'])}), the mean over {len(rows)} times from {_g(first['time'])} "
+        f"to {_g(last['time'])} s; at t = {_g(last['time'])} s {last['n_clusters']} (V {last['n_V']}, "
+        f"inverse V {last['n_inverse_V']}).",
+        (f"Median d_cl of the V clusters: {_g(summary['d_cl_median'], 1e3)} mm ({summary['n_V_total']} V clusters, "
+         f"{_g(summary['d_cl_min'], 1e3)} to {_g(summary['d_cl_max'], 1e3)} mm)."
+         if summary["n_V_total"] else "Median d_cl of the V clusters: none found."),
+        f"Slip velocity: {_g(summary['slip_velocity_second_half_mean'])} m/s (particles relative to the gas, "
+        "the mean over the second half of the times).",
+        f"Solid-fraction variance: {_g(summary['normalised_variance_final'])} times its random value at "
+        f"t = {_g(last['time'])} s (the normalised variance, 1 for randomly placed particles; "
+        f"{_g(first['normalised_variance'])} at t = {_g(first['time'])} s, at most "
+        f"{_g(summary['normalised_variance_max'])}).",
+    ]
+    if folder is not None:
+        lines.append(f"Report: {Path(folder) / 'report.md'}")
+        fig2 = "fig2_solid_fraction.png"
+        if fig2 in document.get("figures", ()):
+            lines.append(f"Fig. 2 (solid fraction maps): {Path(folder) / fig2}")
+    return lines
+
+
+def read_summary(case: str | Path) -> list[str]:
+    """The summary lines of ``case``'s written report (postProcessing/report/report.json)."""
+    folder = Path(case).absolute() / REPORT_DIR
+    path = folder / "report.json"
+    try:
+        document = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise CaseError(path, "no report: run dsmcparcel report first") from None
+    except json.JSONDecodeError as error:
+        raise CaseError(path, f"not a report: {error}") from None
+    return summary_lines(document, folder)
 
 
 def _fmt(value: Any, spec: str = ".4g") -> str:
@@ -275,6 +389,16 @@ def _fmt(value: Any, spec: str = ".4g") -> str:
     if isinstance(value, (float, np.floating)):
         return format(float(value), spec)
     return str(value)
+
+
+def _length_text(statistics: dict[str, Any] | None, direction: str) -> str:
+    """A correlation length (m) with its 95 % interval, or why there is none."""
+    if statistics is None or not statistics["n_snapshots"]:
+        return "–"
+    entry = statistics[direction]
+    if not math.isfinite(entry["value"]):
+        return "beyond half the box"
+    return f"{_fmt(entry['value'])} ± {_fmt(entry['ci95'], '.2g') if math.isfinite(entry['ci95']) else '?'}"
 
 
 def _threshold_text(options: ClusterOptions) -> str:
@@ -290,12 +414,15 @@ def _markdown(
     rows: list[dict[str, Any]],
     figure_names: list[str],
     cluster_options: ClusterOptions,
+    headline: Sequence[str] = (),
 ) -> str:
     p = analysis.properties
     g = analysis.grid
     lines = [
         f"# Cluster report: {analysis.label}",
         "",
+        *[f"{line}  " for line in headline],
+        *([""] if headline else []),
         f"Case `{analysis.case.path}`, {len(analysis.times)} written times from {analysis.times[0]} to "
         f"{analysis.times[-1]} s; " + (
             f"3D, grid {g.nx} x {g.ny} x {g.nz} cells, depth {g.thickness:g} m, W = {g.width:g} m, "
@@ -321,6 +448,9 @@ def _markdown(
         f"({_fmt(summary['mean_n_V'])} / {_fmt(summary['mean_n_inverse_V'])}) |",
         f"| d_cl of V clusters, min / median / max (m) | {_fmt(summary['d_cl_min'])} / "
         f"{_fmt(summary['d_cl_median'])} / {_fmt(summary['d_cl_max'])} ({summary['n_V_total']} clusters) |",
+        f"| correlation length of alpha_p across / along the flow (m), 95 % | "
+        f"{_length_text(summary['correlation_length'], 'across')} / "
+        f"{_length_text(summary['correlation_length'], 'along')} |",
         f"| vertical particle velocity, V / inverse V (m/s) | {_fmt(summary['velocity_z_V'])} / "
         f"{_fmt(summary['velocity_z_inverse_V'])} |",
         f"| the same relative to the mean particle velocity (m/s) | {_fmt(summary['velocity_z_V_relative'])} / "
@@ -331,6 +461,10 @@ def _markdown(
         f"| slip against clustering degree: Pearson r | {_fmt(summary['slip_vs_clustering']['pearson_r'])} |",
         "",
         f"l_R source: {p.source}.",
+        "Correlation lengths: with no threshold, the integral scale of the two-point autocorrelation of "
+        "alpha_p - <alpha_p> across (y) and along (z) the flow, integrated to its first zero crossing, "
+        "of the autocorrelation averaged over the times" + (" and over the y-z slices" if g.is_3d else "")
+        + "; the interval from batches of the times; beyond half the box where it does not reach zero.",
         *[f"Note: {note}." for note in analysis.notes],
         "",
         "## Per written time",
@@ -360,7 +494,7 @@ def _markdown(
         lines.append(
             f"Power law d_cl = C l_R^k: k = {fit.exponent:.3f} ± {fit.exponent_error:.3f} (1 sigma), "
             f"95 % interval {fit.exponent_ci95[0]:.3f} to {fit.exponent_ci95[1]:.3f}, C = {fit.prefactor:.4g}; "
-            f"{fit.n_points} runs, {fit.method}. Seed 000 finds k near 0.5."
+            f"{fit.n_points} runs, {fit.method}. Tanaka et al. find k near 0.5."
         )
     lines += ["", "## Figures", ""] + [f"![{name}]({name})" for name in figure_names] + [""]
     return "\n".join(lines)
@@ -430,9 +564,11 @@ def write_report(analysis: CaseAnalysis, comparison: Comparison, options: Report
         },
         "notes": analysis.notes,
         "figures": names,
+        "run": _run_span(analysis),
     }  # fmt: skip
     (out / "report.json").write_text(json.dumps(json_safe(document), indent=2, allow_nan=False) + "\n")
-    (out / "report.md").write_text(_markdown(analysis, comparison, summary, rows, names, options.clusters))
+    (out / "report.md").write_text(_markdown(analysis, comparison, summary, rows, names, options.clusters,
+                                             summary_lines(json_safe(document))))
     return out
 
 
