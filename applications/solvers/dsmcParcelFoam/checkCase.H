@@ -14,7 +14,7 @@ License
     License in the LICENSE file.
 \*---------------------------------------------------------------------------*/
 
-// Stop before any output on a case that cannot run (Bad input, issue 5);
+// Stop before any output on a case that cannot run (bad input);
 // the mesh's periodicity is checked before the fields (checkPeriodicMesh.H)
 {
     // Mean solid fraction below random close packing

@@ -17,7 +17,7 @@ License
 // A doubly periodic box: a cyclic pair across every solution direction.
 // Checked right after the mesh is read, before the fields whose cyclic
 // boundary conditions would abort inside OpenFOAM on a mesh without them
-// (issue 16).
+// (tests/test_riser.py's bad input).
 {
     const Vector<label>& solutionD = mesh.solutionD();
     Vector<label> periodicD(-1, -1, -1);

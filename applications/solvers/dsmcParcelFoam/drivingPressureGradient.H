@@ -36,8 +36,7 @@ License
     );
 
     drivingGradient += dG;
-    previousDrivingCorrection = drivingCorrection;
-    drivingCorrection = mag(dG.value());
+    drivingCorrectors.corrected(dG.value());
 
     Uc -= (rAUc*dG)*flowDirection;
     Uc.correctBoundaryConditions();

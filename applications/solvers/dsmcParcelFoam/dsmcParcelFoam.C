@@ -50,6 +50,7 @@ Description
 #include "staticReconstruct.H"
 #include "voidFractionClipping.H"
 #include "completeTimes.H"
+#include "drivingGradientCorrectors.H"
 #include "couplingFilter.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -68,7 +69,7 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
 
-    // Crash-safe restarts (issue 15): latestTime is the latest complete write
+    // Crash-safe restarts: latestTime is the latest complete write
     completeTimes::requireUncollated();
     completeTimes::setAsideIncomplete(args);
 
@@ -83,37 +84,7 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "readCouplingLimits.H"
     #include "checkCase.H"
-
-    word deltaTLimit("fixed");
-    // |dG| of the last two correctors: the gradient has settled when both
-    // are below the tolerance.  One alone can be small by chance where the
-    // correction changes sign between correctors: at 50 m/s that stopped
-    // the correctors early in 2 steps of 3159, and the phases' momentum
-    // balanced only to 4e-3 of the weight in them (issue 16's map)
-    scalar drivingCorrection = GREAT;
-    scalar previousDrivingCorrection = GREAT;
-    label extraCorrectors = 0;          // beyond nCorrectors, over the run
-
-    // Whether the driving gradient's test will ask for a corrector after
-    // the next one whatever that one gives: the test takes the last two
-    // corrections, and the one before the next is already above the
-    // tolerance (extraLeft: the further correctors still allowed then)
-    const auto anotherCorrectorFollows = [&](const label extraLeft)
-    {
-        return
-            drivingGradientTolerance > 0
-         && extraLeft > 0
-         && drivingCorrection > drivingGradientTolerance*weightGradient;
-    };
-
-    // The pressure solve of a corrector that may be the step's last takes
-    // fvSolution's pFinal, the others p (pEqn.H).  pimpleControl alone
-    // would give pFinal to the nCorrectors-th corrector even when further
-    // correctors certainly follow, and p to those that end the step.
-    bool finalCorrector = false;
-    autoPtr<OFstream> riserFile;
-    clockTime wallClock;
-    scalar cloudTime = 0;
+    #include "createRunControls.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -125,108 +96,38 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        // OpenFOAM profiling (controlDict profiling { active yes; }):
-        // the solver's stages, beside cloud::solve and the linear solvers
-        addProfiling(gradpProf, "dsmcParcelFoam::gradp");
-
-        // Particles see the pressure gradient of the previous step; with a
-        // coupling filter the gradient of the filtered pressure (on a
-        // uniform periodic mesh the filter and the gradient commute: the
-        // filtered gradient at the cost of one filtered scalar)
-        if (!filterModel.active())
-        {
-            gradp = rhoc*(fvc::grad(p) + drivingGradient*flowDirection);
-        }
-        else
-        {
-            volScalarField pFiltered("pFiltered", p);
-            filterModel.filter(pFiltered);
-            gradp =
-                rhoc*(fvc::grad(pFiltered) + drivingGradient*flowDirection);
-        }
-        endProfiling(gradpProf);
+        #include "particlePressureGradient.H"
 
         const scalar cloudStart = wallClock.elapsedTime();
         cloud.evolve();
         cloudTime += wallClock.elapsedTime() - cloudStart;
 
-        addProfiling(sourcesProf, "dsmcParcelFoam::voidFractionAndSources");
-        #include "updateVoidFraction.H"
-        alphacf = fvc::interpolate(alphac);
-        alphaPhic = alphacf*phic;
+        #include "couplingSources.H"
 
-        // Eq. 17: the particles' reaction on the gas
-        fvVectorMatrix cloudSU(cloud.SU(Uc));
-        volVectorField cloudVolSUSu
-        (
-            IOobject("cloudVolSUSu", runTime.timeName(), mesh),
-            mesh,
-            dimensionedVector(cloudSU.dimensions()/dimVolume, Zero),
-            zeroGradientFvPatchVectorField::typeName
-        );
-        cloudVolSUSu.primitiveFieldRef() = -cloudSU.source()/mesh.V();
-        cloudVolSUSu.correctBoundaryConditions();
-        cloudSU.source() = Zero;
-        #include "filterMomentumSource.H"
-        endProfiling(sourcesProf);
-
+        // The gas, Eq. 14-15 of Tanaka et al., with the driving gradient
+        // corrected by every pressure corrector
         {
             addProfiling(gasProf, "dsmcParcelFoam::gas");
+
             while (pimple.loop())
             {
                 #include "UcEqn.H"
 
                 while (pimple.correct())
                 {
-                    finalCorrector =
-                        pimple.corrPISO() == pimple.nCorrPISO()
-                     && !anotherCorrectorFollows(maxExtraCorrectors);
+                    const bool finalCorrector =
+                        drivingCorrectors.finalPisoCorrector(pimple);
                     #include "pEqn.H"
                 }
 
-                // Further correctors until the driving gradient settles
-                // (readTimeStepControls.H: drivingGradientTolerance)
-                for
-                (
-                    label extra = 0;
-                    extra < maxExtraCorrectors
-                 && drivingGradientTolerance > 0
-                 && max(drivingCorrection, previousDrivingCorrection)
-                  > drivingGradientTolerance*weightGradient;
-                    ++extra
-                )
-                {
-                    finalCorrector =
-                        !anotherCorrectorFollows(maxExtraCorrectors - extra - 1);
-                    #include "pEqn.H"
-                    ++extraCorrectors;
-                }
+                #include "settleDrivingGradient.H"
             }
         }
 
-        addProfiling(parcelSumsProf, "dsmcParcelFoam::returnDragMomentum");
         #include "returnDragMomentum.H"
-        endProfiling(parcelSumsProf);
-
-        addProfiling(statsProf, "dsmcParcelFoam::riserStatistics");
         #include "writeRiserStatistics.H"
-        endProfiling(statsProf);
-
         #include "checkDivergence.H"
-
-        filterModel.report();
-
-        if (runTime.writeTime())
-        {
-            cloud.meanParticleVelocity(Up);
-            voidFraction.report();
-        }
-
-        if (runTime.write())
-        {
-            // Last, after every object of the time: the write is complete
-            completeTimes::markComplete(runTime);
-        }
+        #include "write.H"
 
         runTime.printExecutionTime(Info);
 
@@ -235,20 +136,9 @@ int main(int argc, char *argv[])
             << cloudTime << " s" << nl << endl;
     }
 
-    if (extraCorrectors)
-    {
-        Info<< "dsmcParcelFoam: " << extraCorrectors << " pressure correctors"
-            << " beyond nCorrectors settled the driving gradient to "
-            << "drivingGradientTolerance " << drivingGradientTolerance << nl;
-    }
-    Info<< "dsmcParcelFoam: wall time " << wallClock.elapsedTime()
-        << " s, of which cloud " << cloudTime << " s";
-    if (filterModel.active())
-    {
-        Info<< ", coupling filter " << filterModel.wallTime() << " s";
-    }
-    Info<< nl
-        << "End\n" << endl;
+    #include "reportRunTotals.H"
+
+    Info<< "End\n" << endl;
 
     return 0;
 }

@@ -21,8 +21,8 @@ const scalar Co =
 
 // A fixed step above the gas Courant limit of 1: PISO for the inviscid
 // gas is neither bounded nor accurate there (a fixed step of 0.05 s at
-// 50 m/s on 2.5 mm cells, Co = 1000, ended in a floating point exception,
-// issue 16).  Stop with the numbers instead.
+// 50 m/s on 2.5 mm cells, Co = 1000, ended in a floating point exception
+// in the stability map, studies/results/stability_map).  Stop with the numbers instead.
 if (!adjustTimeStep && Co > 1)
 {
     FatalIOErrorInFunction(runTime.controlDict())

@@ -35,7 +35,7 @@ License
 //                               phases exchange and the driving force do not
 //                               balance (0.12 of the weight at 50 m/s with 3
 //                               correctors, 2.4e-3 with 1e-5 and 1.3e-4
-//                               with 1e-6, the default, issue 16); 0 = off
+//                               with 1e-6, the default: the stability map); 0 = off
 const dictionary& controlDict = runTime.controlDict();
 const bool adjustTimeStep = controlDict.getOrDefault("adjustTimeStep", false);
 const scalar maxCo = controlDict.getOrDefault<scalar>("maxCo", 0.5);

@@ -20,6 +20,8 @@ License
 // when the parcels are written this step.
 // The parcels' mass and momentum after it, for writeRiserStatistics.H: the
 // cloud's totals plus the momentum given.
+addProfiling(returnDragProf, "dsmcParcelFoam::returnDragMomentum");
+
 const scalar parcelMass = cloud.parcelMass();
 vector parcelMomentum = cloud.parcelMomentum();
 if (!UFilteredPtr.valid())
@@ -59,3 +61,5 @@ else
     }
     parcelMomentum += cloud.returnCellDragMomentum(cellMomentum);
 }
+
+endProfiling(returnDragProf);

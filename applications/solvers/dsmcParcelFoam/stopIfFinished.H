@@ -16,7 +16,7 @@ License
 
 // A run restarted at or after its endTime is finished: say so and exit 0,
 // before the checks of checkCase.H that would refuse an empty run
-// (issue 15: a script that resumes runs until they are done must not fail
+// (a script that resumes runs until they are done must not fail
 // on the ones that are).  The criterion is Time::run()'s.
 if
 (

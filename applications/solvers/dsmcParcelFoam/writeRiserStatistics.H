@@ -16,6 +16,8 @@ License
 
 // One line per step in postProcessing/dsmcParcelFoam/<startTime>/riser.dat
 {
+    addProfiling(statsProf, "dsmcParcelFoam::riserStatistics");
+
     const scalarField& V = mesh.V().field();
     const scalar totalV = gSum(V);
 

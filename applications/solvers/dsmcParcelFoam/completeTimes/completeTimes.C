@@ -208,7 +208,7 @@ void Foam::completeTimes::markComplete(const Time& runTime)
     {
         OFstream os(partial);
         os  << "// Every object of time " << runTime.timeName()
-            << " was written before this file (dsmcParcelFoam, issue 15)\n"
+            << " was written before this file (dsmcParcelFoam's complete writes)\n"
             << "time " << runTime.timeName() << ";\n"
             << "index " << runTime.timeIndex() << ";\n";
         if (!os.good())

@@ -17,7 +17,7 @@ Class
     Foam::completeTimes
 
 Description
-    Crash-safe time directories (issue 15).  A run killed while it writes
+    Crash-safe time directories.  A run killed while it writes
     leaves a time directory with part of its objects; started from it, the
     next run aborts (or, worse, continues from a half-written cloud).
 

@@ -16,7 +16,7 @@ License
 
 // Gas properties of constant/gasProperties (Table 1 of Tanaka et al.: air at room
 // conditions) and the uniform gas fields rhoc, muc, shared by dsmcParcelFoam
-// and dsmcCloudFoam:
+// and dsmcCloudFoam (which includes it from here, Make/options):
 //   rhoGas  [kg/m3]    muGas  [Pa s]    both positive
 IOdictionary gasProperties
 (

@@ -1,0 +1,32 @@
+/*---------------------------------------------------------------------------*\
+  dsmcParcelFoam: gas-solid flows with particle clusters (OpenFOAM v1912)
+-------------------------------------------------------------------------------
+License
+    Copyright (C) 2026 the dsmcParcelFoam developers.  Built on OpenFOAM
+    (Copyright (C) 2011-2019 OpenFOAM Foundation, 2015-2019 OpenCFD Ltd.);
+    where a file follows OpenFOAM's code, its Description says which.
+
+    This file is part of dsmcParcelFoam.  dsmcParcelFoam is free software:
+    you can redistribute it and/or modify it under the terms of the GNU
+    General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+    It is distributed WITHOUT ANY WARRANTY; see the GNU General Public
+    License in the LICENSE file.
+\*---------------------------------------------------------------------------*/
+
+// What the time loop keeps beside the fields: the pressure correctors of a
+// step, the time-step limit that bound the step (for riser.dat and the
+// divergence message), riser.dat itself and the wall-clock totals
+drivingGradientCorrectors drivingCorrectors
+(
+    drivingGradientTolerance,
+    maxExtraCorrectors,
+    weightGradient
+);
+
+word deltaTLimit("fixed");
+
+autoPtr<OFstream> riserFile;
+
+clockTime wallClock;
+scalar cloudTime = 0;
