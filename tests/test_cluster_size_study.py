@@ -6,6 +6,7 @@ nothing."""
 from __future__ import annotations
 
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -62,3 +63,55 @@ def test_the_study_runs_and_analyses_a_tiny_matrix(tmp_path, capsys):
     capsys.readouterr()
     assert cluster_size.main(args) == 0
     assert "2 finished, 0 to run" in capsys.readouterr().out
+
+
+def test_the_200um_box_and_time_are_scaled_from_fig2s():
+    """The 200 um runs: Fig. 2's box and depth times v_t(200)/v_t(61.3) = sqrt(l_R ratio), as many tau_R."""
+    from dsmcparcel.physics import relaxation_distance, relaxation_time
+    from dsmcparcel.riser import PRESETS
+
+    (small,) = study_specs(cells=[80], widths=[None])
+    (large,) = study_specs(cells=[80], widths=[None], particles=["d200um"])
+    assert large.name == "d200um-" + small.name
+    v61, v200 = PRESETS["d61um"].terminal_velocity, PRESETS["d200um"].terminal_velocity
+    scale = (relaxation_distance(v200) / relaxation_distance(v61)) ** 0.5
+    for attr in ("width", "height"):
+        assert getattr(large.params, attr) == pytest.approx(getattr(small.params, attr) * scale, abs=1e-4)
+    assert large.params.box.dx == pytest.approx(DEPTH * scale, abs=1e-4)
+    assert large.params.end_time == pytest.approx(small.params.end_time * relaxation_time(v200)
+                                                  / relaxation_time(v61), abs=1e-3)
+    assert large.params.parcels == small.params.parcels and large.params.diameter == PRESETS["d200um"].diameter
+
+
+def test_the_parcels_per_cell_axis_and_the_200um_exponent_on_a_tiny_matrix(tmp_path):
+    """Fewer parcels per cell set against the 8-parcel run of the grid, the 200 um runs
+    against their 61.3 um counterparts through a two-point C l_R^k, and the results of a
+    later invocation still cover every run the matrix record names."""
+    runs, results = tmp_path / "runs", tmp_path / "results"
+    common = ["--box", "0.01,0.0125", "--end-time", "0.23", "--runs", str(runs), "--results", str(results),
+              "--progress-interval", "1000", "--cells", "4", "--filter-widths", "none"]
+    start = time.perf_counter()
+    assert cluster_size.main([*common, "--parcels-per-cell", "4,8", "--particles", "d61um,d200um"]) == 0
+    wall = time.perf_counter() - start
+    assert cluster_size.main([*common, "--analyse"]) == 0  # asks for one run, covers the four
+    record = json.loads((results / "record.json").read_text())
+    assert sorted(record["runs_finished"]) == sorted(
+        ["cells4-none-ppc4", "cells4-none-ppc8", "d200um-cells4-none-ppc4", "d200um-cells4-none-ppc8"])
+    (axis,) = record["parcels_per_cell_axis"]
+    assert axis["run"] == "cells4-none-ppc4" and axis["reference"] == "cells4-none-ppc8"
+    assert set(axis["statistics"]) == set(STATISTICS)
+    sizes = {e["run"]: e for e in record["size_exponents"]}
+    assert {e["reference"] for e in sizes.values()} == {"cells4-none-ppc4", "cells4-none-ppc8"}
+    entry = sizes["d200um-cells4-none-ppc8"]
+    l_small, l_large = entry["l_R"]
+    assert any(fit is not None for fit in entry["fits"].values())
+    for key, fit in entry["fits"].items():
+        if fit is None:
+            continue
+        small = record["values"]["cells4-none-ppc8"][key]["value"]
+        large = record["values"]["d200um-cells4-none-ppc8"][key]["value"]
+        assert fit["exponent"] == pytest.approx(math.log(large / small) / math.log(l_large / l_small), rel=1e-9)
+        assert fit["exponent_ci95_low"] < fit["exponent"] < fit["exponent_ci95_high"]
+    text = (results / "README.md").read_text()
+    assert "## Fewer parcels per cell" in text and "**(d) The exponent against l_R:** each run" in text
+    report("cluster-size study, parcels-per-cell axis and 200 um on a tiny matrix", 0.0, wall)

@@ -29,8 +29,7 @@ from .runs import (Progress, RunError, RunSpec, committed_record, committed_resu
                    run_state, same_run)
 
 __all__ = ["MATRIX_RECORD", "SweepError", "add_matrix_arguments", "check_matrix", "estimated_cost", "interrupted",
-           "run_matrix_as_asked",
-           "run_matrix"]
+           "recorded_specs", "run_matrix_as_asked", "run_matrix"]
 
 MATRIX_RECORD = "matrix.json"
 
@@ -91,6 +90,24 @@ def check_matrix(study: str, specs: Sequence[RunSpec], results: Path, runs: Path
                 run_state(runs / spec.name, spec, find_restart=False)
         except RunError as error:
             raise SweepError(str(error)) from error
+
+
+def recorded_specs(study: str, results: Path, specs: Sequence[RunSpec] = ()) -> list[RunSpec]:
+    """Every run the study's matrix record names (each run some invocation asked for), with
+    ``specs`` in place of the recorded runs of their names: what a study's results cover,
+    whichever part of it one invocation runs."""
+    record = results / MATRIX_RECORD
+    known: dict[str, RunSpec] = {}
+    if record.is_file():
+        try:
+            data = json.loads(record.read_text())
+        except json.JSONDecodeError as error:
+            raise SweepError(f"{record}: not a matrix record ({error})") from error
+        if data.get("study") != study:
+            raise SweepError(f"{results}: belongs to the study {data.get('study')!r}, not {study!r}")
+        known = {name: RunSpec.from_fingerprint(run) for name, run in data.get("runs", {}).items()}
+    known.update({s.name: s for s in specs})
+    return list(known.values())
 
 
 def _claim(study: str, specs: Sequence[RunSpec], results: Path) -> None:

@@ -10,9 +10,16 @@ the half box's 0.6 mm cells would need about twice the steps of the
 collision-bound step for the same simulated time, and the clusters of the
 coarse grids (15-30 mm across) fill the half box two or three times only.
 
-Every run has the same parcels per cell (PARCELS_PER_CELL), so the DSMC
-noise of a cell is the same on every grid; the ``ppc`` axis measures, at
-one grid and filter, what fewer parcels per cell cost in accuracy.
+Every run of the grid-by-width matrix has the same parcels per cell
+(PARCELS_PER_CELL), so the DSMC noise of a cell is the same on every grid.
+The parcels-per-cell axis (``--parcels-per-cell``) measures, at one grid
+with the filter off and on, what fewer parcels per cell cost.
+
+The 200 um particles (``--particles d200um``) run in Fig. 2's box scaled
+with sqrt(l_R), as Tanaka et al. scale their boxes (the factor
+v_t(200 um)/v_t(61.3 um) = 5.77), at the same cells across, depth in
+cells and parcels per cell, for the same number of relaxation times
+tau_R; a filter width b is given for them in metres as for any run.
 """
 
 from __future__ import annotations
@@ -20,6 +27,9 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Iterable, Sequence
 
+import math
+
+from dsmcparcel.physics import relaxation_time
 from dsmcparcel.riser import PRESETS, RiserParameters
 from dsmcparcel.runs import RunSpec
 from dsmcparcel.sweep import SweepError, estimated_cost
@@ -31,6 +41,10 @@ CELLS: tuple[int, ...] = (20, 40, 80, 160)
 #: None: no filter (Eq. 16-17 as Tanaka et al. write them); else b [m]
 FILTER_WIDTHS: tuple[float | None, ...] = (None, 2.5e-3, 5e-3)
 PARCELS_PER_CELL = 8
+#: The particles of Fig. 2 (the d61um preset); the others are scaled from them
+REFERENCE_PARTICLES = "d61um"
+PARTICLES: tuple[str, ...] = ("d61um", "d200um")
+#: The simulated time of the 61.3 um runs [s]; the other sizes run as many tau_R
 END_TIME = 3.0
 WRITE_INTERVAL = 0.25
 SNAPSHOT_INTERVAL = 0.01
@@ -40,16 +54,40 @@ def filter_label(width: float | None) -> str:
     return "none" if width is None else f"b{width * 1e3:g}mm"
 
 
-def run_name(cells: int, width: float | None, parcels_per_cell: float = PARCELS_PER_CELL) -> str:
-    return f"cells{cells}-{filter_label(width)}-ppc{parcels_per_cell:g}"
+def run_name(cells: int, width: float | None, parcels_per_cell: float = PARCELS_PER_CELL,
+             particles: str = REFERENCE_PARTICLES) -> str:
+    prefix = "" if particles == REFERENCE_PARTICLES else f"{particles}-"
+    return f"{prefix}cells{cells}-{filter_label(width)}-ppc{parcels_per_cell:g}"
+
+
+def _rounded(value: float, unit: float) -> float:
+    """A scaled length or time to a round number of ``unit`` (the reference size's are exact)."""
+    return round(round(value / unit) * unit, 12)
+
+
+def box_scale(particles: str) -> float:
+    """The factor of a size's box over Fig. 2's: sqrt(l_R / l_R(61.3 um)) = v_t / v_t(61.3 um)."""
+    if particles not in PRESETS or particles not in PARTICLES:
+        raise SweepError(f"{STUDY}: particles {particles!r}: one of {', '.join(PARTICLES)}")
+    return PRESETS[particles].terminal_velocity / PRESETS[REFERENCE_PARTICLES].terminal_velocity
+
+
+def time_scale(particles: str) -> float:
+    """The factor of a size's simulated time over the 61.3 um runs': tau_R / tau_R(61.3 um)."""
+    return (relaxation_time(PRESETS[particles].terminal_velocity)
+            / relaxation_time(PRESETS[REFERENCE_PARTICLES].terminal_velocity))
 
 
 def run_params(cells: int, width: float | None, parcels_per_cell: float = PARCELS_PER_CELL,
-               end_time: float = END_TIME, box: tuple[float, float] = (WIDTH, HEIGHT)) -> RiserParameters:
+               end_time: float = END_TIME, box: tuple[float, float] = (WIDTH, HEIGHT),
+               particles: str = REFERENCE_PARTICLES) -> RiserParameters:
+    length, duration = box_scale(particles), time_scale(particles)
+    end = _rounded(end_time * duration, 1e-3)
     base = dataclasses.replace(
-        PRESETS["d61um"], width=box[0], height=box[1], depth=DEPTH, ny=cells, nz=cells,
-        parcels=int(round(parcels_per_cell * cells * cells)), end_time=end_time,
-        write_interval=min(WRITE_INTERVAL, end_time))
+        PRESETS[particles], width=_rounded(box[0] * length, 1e-4), height=_rounded(box[1] * length, 1e-4),
+        depth=_rounded(DEPTH * length, 1e-4), ny=cells, nz=cells,
+        parcels=int(round(parcels_per_cell * cells * cells)), end_time=end,
+        write_interval=min(_rounded(WRITE_INTERVAL * duration, 1e-3), end))
     if width is None:
         return base
     fields = {f.name for f in dataclasses.fields(RiserParameters)}
@@ -60,22 +98,31 @@ def run_params(cells: int, width: float | None, parcels_per_cell: float = PARCEL
 
 
 def study_specs(cells: Iterable[int] = CELLS, widths: Iterable[float | None] = FILTER_WIDTHS,
-                end_time: float = END_TIME, box: tuple[float, float] = (WIDTH, HEIGHT)) -> list[RunSpec]:
-    """The runs, cheapest first: every grid at every filter width (None: the filter off)."""
+                end_time: float = END_TIME, box: tuple[float, float] = (WIDTH, HEIGHT),
+                parcels_per_cell: Iterable[float] = (PARCELS_PER_CELL,),
+                particles: Iterable[str] = (REFERENCE_PARTICLES,)) -> list[RunSpec]:
+    """The runs, cheapest first: every size, grid, filter width (None: the filter off) and
+    parcels per cell asked for."""
     if not end_time > 0 or not all(x > 0 for x in box):
         raise SweepError(f"{STUDY}: the end time and the box must be positive")
-    snapshot = min(SNAPSHOT_INTERVAL, end_time / 20)
     specs = []
-    for n in cells:
-        if n < 2:
-            raise SweepError(f"{STUDY}: {n} cells across: at least 2")
-        for b in widths:
-            if b is not None and not b > 0:
-                raise SweepError(f"{STUDY}: a filter width must be positive, not {b:g} m")
-            try:
-                specs.append(RunSpec(run_name(n, b), run_params(n, b, end_time=end_time, box=box), snapshot))
-            except ValueError as error:
-                raise SweepError(f"{STUDY}: {error}") from error
+    for size in particles:
+        duration = time_scale(size) if size in PRESETS else 1.0
+        snapshot = _rounded(min(SNAPSHOT_INTERVAL, end_time / 20) * duration, 1e-3)
+        for n in cells:
+            if n < 2:
+                raise SweepError(f"{STUDY}: {n} cells across: at least 2")
+            for b in widths:
+                if b is not None and not (b > 0 and math.isfinite(b)):
+                    raise SweepError(f"{STUDY}: a filter width must be positive, not {b:g} m")
+                for ppc in parcels_per_cell:
+                    if not (ppc > 0 and math.isfinite(ppc)):
+                        raise SweepError(f"{STUDY}: parcels per cell must be positive, not {ppc:g}")
+                    try:
+                        specs.append(RunSpec(run_name(n, b, ppc, size),
+                                             run_params(n, b, ppc, end_time, box, size), snapshot))
+                    except ValueError as error:
+                        raise SweepError(f"{STUDY}: {error}") from error
     return sorted(specs, key=estimated_cost)
 
 

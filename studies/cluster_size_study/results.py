@@ -9,8 +9,14 @@ width, values with 95 % intervals) and the verdicts on its four questions.
     as known 1-sigma errors of the logarithm), with its 95 % interval.
 (c) As b shrinks, does anything converge without the filter (a cutoff of
     the model's own)?  Verdict (a) of the filter-off runs, per statistic.
-(d) The exponent of d_cl and of the correlation lengths against l_R needs
-    the 200 um runs at the selected width; until they are in, it is pending.
+(d) The exponent of d_cl and of the correlation lengths against l_R: each
+    200 um run against the 61.3 um run of the same cells across, parcels
+    per cell and filter width in units of the box (or both off), fitted as
+    C l_R^k through the two with the intervals as known errors.
+
+Beside them, the parcels-per-cell axis: a run with fewer parcels per cell
+against the PARCELS_PER_CELL run of the same grid and width, statistic by
+statistic, within the two intervals combined.
 
 Cluster thresholds are in metres: the cluster finder's smallest cluster and
 fewest rows are those of Fig. 2's grid (80 cells across Fig. 2's box, the
@@ -29,13 +35,15 @@ from typing import Any
 import numpy as np
 
 from dsmcparcel.clusters import metric_options
+from dsmcparcel.physics import relaxation_distance
 from dsmcparcel.powerlaw import fit_power_law
+from dsmcparcel.riser import PRESETS
 from dsmcparcel.report import json_safe
 from dsmcparcel.runs import RunSpec, committed_result_path, read_record
 from dsmcparcel.runstats import StatisticsError, analyse_finished_run
 
 from .correlation import run_correlation_lengths
-from .matrix import STUDY, filter_label
+from .matrix import PARCELS_PER_CELL, REFERENCE_PARTICLES, STUDY, box_scale, filter_label
 
 #: Fig. 2's grid: the cells across its box whose cluster thresholds are the study's, in metres
 THRESHOLD_GRID_CELLS = 80
@@ -59,6 +67,24 @@ def _cells(spec: RunSpec) -> int:
 
 def _width(spec: RunSpec) -> float | None:
     return getattr(spec.params, "filter_width", None)
+
+
+def _ppc(spec: RunSpec) -> float:
+    return spec.params.parcels / (spec.params.ny * spec.params.nz)
+
+
+def _particles(spec: RunSpec) -> str:
+    """The preset whose particles the run has (by diameter and density)."""
+    p = spec.params
+    for name, preset in PRESETS.items():
+        if preset.diameter == p.diameter and preset.particle_density == p.particle_density:
+            return name
+    return f"d{p.diameter * 1e6:g}um"
+
+
+def main_matrix(specs: Sequence[RunSpec]) -> list[RunSpec]:
+    """The grid-by-width runs: Fig. 2's particles at PARCELS_PER_CELL."""
+    return [s for s in specs if _particles(s) == REFERENCE_PARTICLES and _ppc(s) == PARCELS_PER_CELL]
 
 
 def analyse_runs(specs: Sequence[RunSpec], runs: Path, results: Path,
@@ -136,6 +162,67 @@ def width_dependence(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]
     return out
 
 
+def parcels_per_cell_axis(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]]) -> list[dict[str, Any]]:
+    """Each finished run of Fig. 2's particles at other parcels per cell against the
+    PARCELS_PER_CELL run of its grid and width."""
+    reference = {(_cells(s), _width(s)): s for s in main_matrix(specs) if s.name in per_run}
+    out = []
+    for s in sorted(specs, key=lambda s: (_cells(s), _width(s) or 0.0, _ppc(s))):
+        if _particles(s) != REFERENCE_PARTICLES or _ppc(s) == PARCELS_PER_CELL or s.name not in per_run:
+            continue
+        ref = reference.get((_cells(s), _width(s)))
+        entry: dict[str, Any] = {"run": s.name, "cells": _cells(s), "filter": filter_label(_width(s)),
+                                 "parcels_per_cell": _ppc(s), "wall_time": per_run[s.name]["wall_time"],
+                                 "reference": ref.name if ref else None}
+        if ref is not None:
+            entry["reference_wall_time"] = per_run[ref.name]["wall_time"]
+            entry["statistics"] = {key: agreement(_value(per_run[s.name], key), _value(per_run[ref.name], key))
+                                   for key in STATISTICS}
+        out.append(entry)
+    return out
+
+
+def _reference_width(spec: RunSpec) -> float | None:
+    """The 61.3 um filter width that is ``spec``'s in units of the box."""
+    b = _width(spec)
+    return None if b is None else b / box_scale(_particles(spec))
+
+
+def size_exponents(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]]) -> list[dict[str, Any]]:
+    """Question (d): each finished run of other particles against its 61.3 um counterpart
+    (same cells, parcels per cell and width over box), d_cl and the correlation lengths
+    fitted as C l_R^k through the two."""
+    reference = {(_cells(s), _ppc(s), _width(s)): s for s in specs
+                 if _particles(s) == REFERENCE_PARTICLES and s.name in per_run}
+    out = []
+    for s in specs:
+        if _particles(s) == REFERENCE_PARTICLES or s.name not in per_run:
+            continue
+        b = _reference_width(s)
+        ref = next((r for (n, ppc, w), r in reference.items() if n == _cells(s) and ppc == _ppc(s)
+                    and (w is None if b is None else w is not None and math.isclose(w, b, rel_tol=0.02))), None)
+        entry: dict[str, Any] = {"run": s.name, "reference": ref.name if ref else None,
+                                 "filter": filter_label(_width(s)), "cells": _cells(s)}
+        if ref is not None:
+            lengths = [relaxation_distance(r.params.terminal_velocity) for r in (ref, s)]
+            entry["l_R"] = lengths
+            fits: dict[str, Any] = {}
+            for key in ("d_cl", "correlation_length_y", "correlation_length_z"):
+                values = [_value(per_run[r.name], key) for r in (ref, s)]
+                if not all(math.isfinite(v) and v > 0 and math.isfinite(ci) and ci > 0 for v, ci in values):
+                    fits[key] = None
+                    continue
+                fit = fit_power_law(np.array(lengths), np.array([v for v, _ in values]),
+                                    np.array([ci / 1.96 / v for v, ci in values]))
+                summary = fit.summary()
+                fits[key] = {k: summary[k] for k in ("exponent", "exponent_ci95_low", "exponent_ci95_high")}
+            entry["fits"] = fits
+            entry["velocities"] = {key: dict(zip(("value", "ci95"), _value(per_run[s.name], key)))
+                                   for key in ("velocity_V", "velocity_inverse_V")}
+        out.append(entry)
+    return out
+
+
 def _fmt(value: float, ci: float) -> str:
     if not math.isfinite(value):
         return "-"
@@ -161,7 +248,44 @@ def _tables(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]]) -> lis
     return lines
 
 
-def _verdicts(converged: dict[str, Any], widths: dict[str, Any]) -> list[str]:
+def _ppc_lines(axis: list[dict[str, Any]]) -> list[str]:
+    lines = ["## Fewer parcels per cell", "",
+             f"Each run against the {PARCELS_PER_CELL:g}-parcel-per-cell run of its grid and filter width:", ""]
+    if not axis:
+        return lines + ["- none run yet (`--parcels-per-cell`)", ""]
+    for e in axis:
+        head = f"- {e['run']} ({e['wall_time'] / 3600:.2f} h"
+        if "statistics" not in e:
+            lines.append(head + f"): its {PARCELS_PER_CELL:g}-parcel run is not finished")
+            continue
+        agree = [STATISTICS[k][0] for k, a in e["statistics"].items() if a["agree"]]
+        differ = [f"{STATISTICS[k][0]} ({100 * a['relative']:+.0f} %)" for k, a in e["statistics"].items()
+                  if a["known"] and not a["agree"]]
+        lines.append(head + f" against {e['reference_wall_time'] / 3600:.2f} h): agree: {', '.join(agree) or 'none'}; "
+                     f"differ: {', '.join(differ) or 'none'}")
+    return lines + [""]
+
+
+def _size_lines(sizes: list[dict[str, Any]]) -> list[str]:
+    if not sizes:
+        return ["**(d) The exponent against l_R:** pending: no run of the 200 um particles has finished "
+                "(`--particles d200um`).", ""]
+    lines = ["**(d) The exponent against l_R:** each run of other particles with its 61.3 um counterpart "
+             "(the same cells, parcels per cell and filter width in units of the box), C l_R^k through the two:", ""]
+    for e in sizes:
+        if e["reference"] is None:
+            lines.append(f"- {e['run']}: its 61.3 um counterpart is not finished")
+            continue
+        parts = [f"{STATISTICS[k][0]} k = {f['exponent']:.2f} [{f['exponent_ci95_low']:.2f}, "
+                 f"{f['exponent_ci95_high']:.2f}]" for k, f in e["fits"].items() if f is not None]
+        v = e["velocities"]
+        lines.append(f"- {e['run']} against {e['reference']}: {'; '.join(parts) or 'no size known'}; "
+                     f"V clusters {_fmt(v['velocity_V']['value'], v['velocity_V']['ci95'])} m/s, inverse V "
+                     f"{_fmt(v['velocity_inverse_V']['value'], v['velocity_inverse_V']['ci95'])} m/s")
+    return lines + [""]
+
+
+def _verdicts(converged: dict[str, Any], widths: dict[str, Any], sizes: list[dict[str, Any]]) -> list[str]:
     lines = ["## Verdicts", "", "**(a) Does each statistic converge with the grid at a fixed b?** "
              "The two finest grids run at each width, their difference against the two intervals combined:", ""]
     for label, entry in converged.items():
@@ -191,7 +315,7 @@ def _verdicts(converged: dict[str, Any], widths: dict[str, Any]) -> list[str]:
               "Verdict (a) of the filter-off runs: "
               + ("; ".join(f"{STATISTICS[k][0]} {'converges' if a['agree'] else 'does not'}"
                            for k, a in off.get("statistics", {}).items()) or "pending: fewer than two grids"),
-              "", "**(d) The exponent against l_R:** pending: the 200 um runs at the selected width.", ""]
+              "", *_size_lines(sizes)]
     return lines
 
 
@@ -199,8 +323,11 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
                   say: Callable[[str], None] = print) -> dict[str, Any]:
     """Analyse the finished runs; write record.json and README.md into ``results``."""
     per_run = analyse_runs(specs, runs, results, say)
-    converged = convergence(specs, per_run)
-    widths = width_dependence(specs, per_run)
+    grid_by_width = main_matrix(specs)
+    converged = convergence(grid_by_width, per_run)
+    widths = width_dependence(grid_by_width, per_run)
+    axis = parcels_per_cell_axis(specs, per_run)
+    sizes = size_exponents(specs, per_run)
     results.mkdir(parents=True, exist_ok=True)
     document = {
         "study": STUDY,
@@ -210,6 +337,8 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
                    for name, r in per_run.items()},
         "convergence": converged,
         "width_dependence": widths,
+        "parcels_per_cell_axis": axis,
+        "size_exponents": sizes,
         "runs": {name: {"wall_time": r["wall_time"], "window": r["window"],
                         "params": r["record"]["spec"]["params"]} for name, r in per_run.items()},
         "total_wall_time": sum(r["wall_time"] for r in per_run.values()),
@@ -224,7 +353,8 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
         "with its parameters, seed, commit and wall time. Values are batch means over each run's steady window "
         "with their 95 % intervals.", "",
         f"Runs finished: {len(per_run)} of {len(specs)}; missing: {', '.join(document['runs_missing']) or 'none'}.",
-        "", *_verdicts(converged, widths), "## Tables", "", *_tables(specs, per_run),
+        "", *_verdicts(converged, widths, sizes), *_ppc_lines(axis),
+        f"## Tables (61.3 um, {PARCELS_PER_CELL:g} parcels per cell)", "", *_tables(grid_by_width, per_run),
         "## Runs", "", "| run | cells | filter | parcels | window (tau_R) | wall time (h) |", "|---|---|---|---|---|---|",
         *[f"| {s.name} | {_cells(s)} | {filter_label(_width(s))} | {s.params.parcels} | "
           f"{per_run[s.name]['window']['length_tau_R']:.0f} | {per_run[s.name]['wall_time'] / 3600:.2f} |"
