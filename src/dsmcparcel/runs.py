@@ -159,7 +159,7 @@ def committed_result_path(results: Path, name: str) -> Path:
 def committed_record(result: Path, spec: RunSpec) -> dict[str, Any] | None:
     """The run record inside a committed result, when it is this spec's run finished to at least
     its end time; None otherwise.  It stands for a run whose case folder is not on this machine
-    (finished in an earlier session): the folder's fields are never committed."""
+    (finished elsewhere): the folder's fields are never committed."""
     if not result.is_file():
         return None
     try:

@@ -285,7 +285,7 @@ def analyse_finished_run(spec: RunSpec, case: Path, cache: Path,
                          options: ClusterOptions = ClusterOptions(), coarsen: int = 1) -> dict[str, Any] | None:
     """The statistics of a finished run with its record and costs, cached in ``cache``
     (redone when the run got more segments or the analysis changed); None when unfinished.
-    Without the case folder (a run finished in an earlier session) the committed cache stands,
+    Without the case folder (a run finished elsewhere) the committed cache stands,
     if it is this spec's run and the current analysis."""
     if not case.exists() and committed_record(cache, spec) is not None:
         cached = json.loads(cache.read_text())

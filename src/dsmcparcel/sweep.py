@@ -7,8 +7,8 @@ study.  A results or runs folder that belongs to another study, or that
 holds a run of the same name with other parameters, stops the invocation
 before anything runs; finished runs are never rerun or deleted.  A run
 whose case folder is not on this machine but whose result is committed
-(``runs/<name>.json`` in the results folder, finished in an earlier
-session) counts as finished.
+(``runs/<name>.json`` in the results folder, finished on another machine
+or in another checkout) counts as finished.
 """
 
 from __future__ import annotations
@@ -207,7 +207,7 @@ def run_matrix(
     for spec in specs:
         case = runs / spec.name
         committed = None if case.exists() else committed_record(committed_result_path(results, spec.name), spec)
-        if committed is not None:  # finished in an earlier session; its case folder is not here
+        if committed is not None:  # finished elsewhere; its case folder is not here
             records[spec.name] = committed
         elif case.exists() and run_state(case, spec, find_restart=False).status == "finished":
             records[spec.name] = read_record(case) or {}
