@@ -68,7 +68,8 @@ def test_every_link_resolves(document):
 
 def test_readme_links_each_study_and_the_records():
     targets = set(links(README))
-    for study in ("riser_resolution", "cluster_campaign", "cluster_campaign_before_fixes", "dimension_study"):
+    for study in ("riser_resolution", "cluster_campaign", "cluster_campaign_before_fixes", "dimension_study",
+                  "cluster_size"):
         assert f"studies/results/{study}/README.md" in targets
         assert f"studies/results/{study}/findings.md" in targets
     for target in ("studies/results/stability_map/findings.md", "studies/results/soak/findings.md",
