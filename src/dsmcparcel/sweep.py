@@ -63,6 +63,21 @@ def add_matrix_arguments(parser: argparse.ArgumentParser, runs: Path, results: P
                         "to fit what is left into the time a machine has")
 
 
+def _recorded_runs(study: str, results: Path) -> dict[str, Any]:
+    """The runs (fingerprints by name) of the study's matrix record; none without one.
+    SweepError for a record that is not one, or is another study's."""
+    record = results / MATRIX_RECORD
+    if not record.is_file():
+        return {}
+    try:
+        known = json.loads(record.read_text())
+    except json.JSONDecodeError as error:
+        raise SweepError(f"{record}: not a matrix record ({error})") from error
+    if known.get("study") != study:
+        raise SweepError(f"{results}: belongs to the study {known.get('study')!r}, not {study!r}")
+    return known.get("runs", {})
+
+
 def check_matrix(study: str, specs: Sequence[RunSpec], results: Path, runs: Path) -> None:
     """Refuse, before anything runs, what would mix this matrix with another."""
     names = [s.name for s in specs]
@@ -71,19 +86,12 @@ def check_matrix(study: str, specs: Sequence[RunSpec], results: Path, runs: Path
     duplicates = sorted({n for n in names if names.count(n) > 1})
     if duplicates:
         raise SweepError(f"{study}: run names given twice: {', '.join(duplicates)}")
-    record = results / MATRIX_RECORD
-    if record.is_file():
-        try:
-            known = json.loads(record.read_text())
-        except json.JSONDecodeError as error:
-            raise SweepError(f"{record}: not a matrix record ({error})") from error
-        if known.get("study") != study:
-            raise SweepError(f"{results}: belongs to the study {known.get('study')!r}, not {study!r}")
-        for spec in specs:
-            old = known.get("runs", {}).get(spec.name)
-            if old is not None and same_run(old) != spec.identity():
-                raise SweepError(f"{results}: run {spec.name} was recorded with other parameters "
-                                 "(a different matrix); choose another results folder")
+    known = _recorded_runs(study, results)
+    for spec in specs:
+        old = known.get(spec.name)
+        if old is not None and same_run(old) != spec.identity():
+            raise SweepError(f"{results}: run {spec.name} was recorded with other parameters "
+                             "(a different matrix); choose another results folder")
     for spec in specs:
         try:
             if (runs / spec.name).exists():
@@ -96,16 +104,7 @@ def recorded_specs(study: str, results: Path, specs: Sequence[RunSpec] = ()) -> 
     """Every run the study's matrix record names (each run some invocation asked for), with
     ``specs`` in place of the recorded runs of their names: what a study's results cover,
     whichever part of it one invocation runs."""
-    record = results / MATRIX_RECORD
-    known: dict[str, RunSpec] = {}
-    if record.is_file():
-        try:
-            data = json.loads(record.read_text())
-        except json.JSONDecodeError as error:
-            raise SweepError(f"{record}: not a matrix record ({error})") from error
-        if data.get("study") != study:
-            raise SweepError(f"{results}: belongs to the study {data.get('study')!r}, not {study!r}")
-        known = {name: RunSpec.from_fingerprint(run) for name, run in data.get("runs", {}).items()}
+    known = {name: RunSpec.from_fingerprint(run) for name, run in _recorded_runs(study, results).items()}
     known.update({s.name: s for s in specs})
     return list(known.values())
 
