@@ -107,7 +107,8 @@ def study_specs(cells: Iterable[int] = CELLS, widths: Iterable[float | None] = F
         raise SweepError(f"{STUDY}: the end time and the box must be positive")
     specs = []
     for size in particles:
-        duration = time_scale(size) if size in PRESETS else 1.0
+        box_scale(size)  # refuses a size the study does not know, with the ones it does
+        duration = time_scale(size)
         snapshot = _rounded(min(SNAPSHOT_INTERVAL, end_time / 20) * duration, 1e-3)
         for n in cells:
             if n < 2:
