@@ -47,6 +47,7 @@ SourceFiles
 #include "regIOobject.H"
 #include "objectRegistry.H"
 #include "DynamicList.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -184,6 +185,10 @@ private:
         //- Parcels added since the accumulators were reset
         label nAdded_;
 
+        //- The shared accumulators, which the pass holds (after the lists
+        //  above: they leave them when they are destroyed)
+        PtrList<accumulator> shared_;
+
 
     // Private Member Functions
 
@@ -312,6 +317,24 @@ public:
             label nAdded() const
             {
                 return nAdded_;
+            }
+
+            //- The pass's one accumulator of type Acc, for every layer that
+            //  asks: made (Acc(pass)) at the first ask, and held by the pass
+            template<class Acc>
+            Acc& shared()
+            {
+                forAll(shared_, i)
+                {
+                    Acc* acc = dynamic_cast<Acc*>(&shared_[i]);
+                    if (acc)
+                    {
+                        return *acc;
+                    }
+                }
+                Acc* acc = new Acc(*this);
+                shared_.append(acc);
+                return *acc;
             }
 
             //- The pending changes given now, in a pass of their own; false

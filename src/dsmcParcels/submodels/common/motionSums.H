@@ -15,18 +15,13 @@ Class
     Foam::motionSums
 
 Description
-    The base of the sums that a cloud of spinning parcels registers with
-    its tracking pass (an accumulator of trackingPass): over the parcels of
-    this processor the mass, momentum and rotational energy of the physical
-    particles, and what a change of a parcel's velocity and spin after the
-    pass (a collision) does to them.
-
-    The sums Sums derived from it add their own in resetCells(nCells),
-    addParcel(p, np, m) and changedParcel(p, np, m), with the parcel's
-    nParticle np and mass m; changingU() is the parcel's velocity before
-    the change.  They are called as
-    Sums's own, not through a virtual call: the pass's call of add is a
-    parcel's only one.
+    Over the parcels of this processor the mass, momentum and rotational
+    energy of their physical particles, taken in the tracking pass (an
+    accumulator of trackingPass) and corrected for each change of a
+    parcel's velocity and spin after the pass (a collision) that is
+    announced.  The cloud's log and the collision stage's diagnostics both
+    need them: it is one accumulator of the pass that they share (New),
+    so that it is taken once.
 
 SourceFiles
     motionSums.H
@@ -47,7 +42,7 @@ namespace Foam
                          Class motionSums Declaration
 \*---------------------------------------------------------------------------*/
 
-template<class ParcelType, class Sums>
+template<class ParcelType>
 class motionSums
 :
     public trackingPass<ParcelType>::accumulator
@@ -75,31 +70,11 @@ private:
         vector changingU_, changingOmega_;
 
 
-    // Private Member Functions
-
-        //- The derived sums
-        Sums& sums()
-        {
-            return static_cast<Sums&>(*this);
-        }
-
-
-protected:
-
-    // Protected Member Functions
-
-        //- The velocity of the parcel being changed, before the change
-        const vector& changingU() const
-        {
-            return changingU_;
-        }
-
-
 public:
 
     // Constructors
 
-        //- Register with pass
+        //- Register with pass (the pass makes it: New)
         explicit motionSums(trackingPass<ParcelType>& pass)
         :
             trackingPass<ParcelType>::accumulator(pass),
@@ -107,6 +82,12 @@ public:
             changingU_(Zero),
             changingOmega_(Zero)
         {}
+
+        //- The motion sums of pass, shared by every layer that asks
+        static const motionSums& New(trackingPass<ParcelType>& pass)
+        {
+            return pass.template shared<motionSums>();
+        }
 
 
     // Member Functions
@@ -120,22 +101,19 @@ public:
 
         // The tracking pass
 
-            virtual void reset(const label nCells)
+            virtual void reset(const label)
             {
                 parcels_ = motion{0, Zero, 0};
-                sums().resetCells(nCells);
             }
 
             virtual void add(const ParcelType& p)
             {
                 const scalar np = p.nParticle();
                 const scalar m = p.mass();
-
                 parcels_.mass += np*m;
                 parcels_.momentum += np*m*p.U();
                 parcels_.rotationalEnergy +=
                     0.5*np*p.momentOfInertia()*magSqr(p.omega());
-                sums().addParcel(p, np, m);
             }
 
             virtual void changing(const ParcelType& p)
@@ -149,12 +127,10 @@ public:
                 const scalar np = p.nParticle();
                 const scalar m = p.mass();
                 const vector dU(p.U() - changingU_);
-
                 parcels_.momentum += np*m*dU;
                 parcels_.rotationalEnergy +=
                     0.5*np*p.momentOfInertia()
                    *(magSqr(p.omega()) - magSqr(changingOmega_));
-                sums().changedParcel(p, np, m);
             }
 };
 

@@ -23,10 +23,10 @@ Description
         mass of the physical particles (the particle velocity field);
       - with the collision frequency's moments (a stochastic collision
         model selected) per cell the sums of n d^2 and n |U|^2;
-      - over the parcels of this processor their mass, momentum, kinetic
-        and rotational energy (the cloud's log and the riser statistics)
-        and the smallest rho d^2 (the relaxation-time bound of the time
-        step).
+      - over the parcels of this processor their kinetic energy and
+        number (the cloud's log and the riser statistics) and the smallest
+        rho d^2 (the relaxation-time bound of the time step); their mass,
+        momentum and rotational energy are the pass's shared motionSums.
 
     A collision model that changes a parcel's velocity and spin after the
     pass announces it: the sums are corrected for the change.  The cloud
@@ -58,7 +58,7 @@ namespace Foam
 template<class ParcelType>
 class spinningCloudSums
 :
-    public motionSums<ParcelType, spinningCloudSums<ParcelType>>
+    public trackingPass<ParcelType>::accumulator
 {
 public:
 
@@ -91,9 +91,10 @@ public:
 
 private:
 
-    friend class motionSums<ParcelType, spinningCloudSums<ParcelType>>;
-
     // Private Data
+
+        //- The pass's sums of the parcels' motion
+        const motionSums<ParcelType>& motion_;
 
         //- Take the collision frequency's moments
         const bool collisionMoments_;
@@ -104,8 +105,11 @@ private:
         //- Over this processor's parcels
         cloudTotals totals_;
 
+        //- Velocity of the parcel being changed
+        vector changingU_;
 
-    // Private Member Functions (called by motionSums)
+
+    // Private Member Functions
 
         void resetCells(const label nCells)
         {
@@ -126,46 +130,6 @@ private:
             totals_ = cloudTotals{0, 0, GREAT};
         }
 
-        void addParcel(const ParcelType& p, const scalar np, const scalar m)
-        {
-            const label celli = p.cell();
-            const vector& U = p.U();
-
-            cells_.volume[celli] += np*p.volume();
-            cells_.mass[celli] += np*m;
-            cells_.particles[celli] += np;
-            cells_.particlesU[celli] += np*U;
-            totals_.nParticle += np;
-            totals_.kineticEnergy += np*0.5*m*(U & U);
-            totals_.minRhoD2 = min(totals_.minRhoD2, p.rho()*sqr(p.d()));
-
-            if (collisionMoments_)
-            {
-                cells_.particlesD2[celli] += np*sqr(p.d());
-                cells_.particlesU2[celli] += np*magSqr(U);
-            }
-        }
-
-        void changedParcel
-        (
-            const ParcelType& p,
-            const scalar np,
-            const scalar m
-        )
-        {
-            const label celli = p.cell();
-            const vector& U0 = this->changingU();
-            const vector& U = p.U();
-
-            cells_.particlesU[celli] += np*(U - U0);
-            totals_.kineticEnergy += np*0.5*m*((U & U) - (U0 & U0));
-
-            if (collisionMoments_)
-            {
-                cells_.particlesU2[celli] += np*(magSqr(U) - magSqr(U0));
-            }
-        }
-
 
 public:
 
@@ -179,8 +143,10 @@ public:
             const bool collisionMoments
         )
         :
-            motionSums<ParcelType, spinningCloudSums<ParcelType>>(pass),
-            collisionMoments_(collisionMoments)
+            trackingPass<ParcelType>::accumulator(pass),
+            motion_(motionSums<ParcelType>::New(pass)),
+            collisionMoments_(collisionMoments),
+            changingU_(Zero)
         {
             resetCells(0);
         }
@@ -205,6 +171,64 @@ public:
         {
             return totals_;
         }
+
+        //- The motion of this processor's parcels
+        const typename motionSums<ParcelType>::motion& parcels() const
+        {
+            return motion_.parcels();
+        }
+
+
+        // The tracking pass
+
+            virtual void reset(const label nCells)
+            {
+                resetCells(nCells);
+            }
+
+            virtual void add(const ParcelType& p)
+            {
+                const scalar np = p.nParticle();
+                const scalar m = p.mass();
+                const label celli = p.cell();
+                const vector& U = p.U();
+
+                cells_.volume[celli] += np*p.volume();
+                cells_.mass[celli] += np*m;
+                cells_.particles[celli] += np;
+                cells_.particlesU[celli] += np*U;
+                totals_.nParticle += np;
+                totals_.kineticEnergy += np*0.5*m*(U & U);
+                totals_.minRhoD2 = min(totals_.minRhoD2, p.rho()*sqr(p.d()));
+
+                if (collisionMoments_)
+                {
+                    cells_.particlesD2[celli] += np*sqr(p.d());
+                    cells_.particlesU2[celli] += np*magSqr(U);
+                }
+            }
+
+            virtual void changing(const ParcelType& p)
+            {
+                changingU_ = p.U();
+            }
+
+            virtual void changed(const ParcelType& p)
+            {
+                const scalar np = p.nParticle();
+                const scalar m = p.mass();
+                const label celli = p.cell();
+                const vector& U0 = changingU_;
+                const vector& U = p.U();
+
+                cells_.particlesU[celli] += np*(U - U0);
+                totals_.kineticEnergy += np*0.5*m*((U & U) - (U0 & U0));
+
+                if (collisionMoments_)
+                {
+                    cells_.particlesU2[celli] += np*(magSqr(U) - magSqr(U0));
+                }
+            }
 };
 
 

@@ -46,8 +46,8 @@ Foam::vector Foam::SpinningParcel<ParcelType>::calcVelocity
     // Eq. 3-7: the implicit (Sp) parts are the drag, the explicit (Su) parts
     // the pressure gradient, lift and weight
     const forceSuSp Fcp = forces.calcCoupled(p, ttd, dt, mass, Re, mu);
-    const forceSuSp Fncp = forces.calcNonCoupled(p, ttd, dt, mass, Re, mu);
     const scalar massEff = forces.massEff(p, ttd, mass);
+    const forceSuSp Fncp = forces.calcNonCoupled(p, ttd, dt, mass, Re, mu);
 
     const vector ancp = Fncp.Su()/massEff;
 

@@ -30,7 +30,10 @@ Description
     calcCoupled, calcNonCoupled or massAdd; the base class's adds an exact
     zero), in the list's order; adding an exact zero to a sum that starts
     at +0 leaves it unchanged, so the sums are ParticleForceList's to the
-    last bit (tests/test_performance_paths.py holds them to it).
+    last bit (tests/test_performance_paths.py holds them to it).  A sum's
+    loop holds code only for the forces that contribute to it, so that a
+    sum none of the selected forces contributes to (massEff's, for those
+    of Tanaka et al.) costs nothing but its test.
 
     ParticleForceList's calls are taken instead on the cloud's general
     paths, or where a selected force is not one of the library's (one of
@@ -92,32 +95,83 @@ class ParcelForceList
             return !std::is_same<ForceMember, BaseMember>::value;
         }
 
-        //- calcCoupled (coupled) or calcNonCoupled of force f, called
-        //  directly by its class
+        //- Force declares calcCoupled (coupled) or calcNonCoupled
         template<bool coupled, class Force>
-        static inline forceSuSp call
-        (
-            const Force& f, const parcelType& p, const trackingData& td,
-            const scalar dt, const scalar mass, const scalar Re,
-            const scalar muc
-        )
+        static constexpr bool contributes()
         {
             return
                 coupled
-              ? f.Force::calcCoupled(p, td, dt, mass, Re, muc)
-              : f.Force::calcNonCoupled(p, td, dt, mass, Re, muc);
+              ? declares
+                <
+                    decltype(&Force::calcCoupled),
+                    decltype(&forceType::calcCoupled)
+                >()
+              : declares
+                <
+                    decltype(&Force::calcNonCoupled),
+                    decltype(&forceType::calcNonCoupled)
+                >();
         }
 
-        //- massAdd of force f, called directly by its class
+        //- Force declares massAdd
         template<class Force>
-        static inline scalar addedMass
+        static constexpr bool addsMass()
+        {
+            return
+                declares
+                <
+                    decltype(&Force::massAdd),
+                    decltype(&forceType::massAdd)
+                >();
+        }
+
+        //- Add calcCoupled (coupled) or calcNonCoupled of force f, called
+        //  directly by its class
+        template<bool coupled, class Force>
+        static inline void add
         (
-            const Force& f, const parcelType& p, const trackingData& td,
-            const scalar mass
+            forceSuSp& value, const forceType& f, const parcelType& p,
+            const trackingData& td, const scalar dt, const scalar mass,
+            const scalar Re, const scalar muc, std::true_type
         )
         {
-            return f.Force::massAdd(p, td, mass);
+            const Force& force = static_cast<const Force&>(f);
+            value +=
+                coupled
+              ? force.Force::calcCoupled(p, td, dt, mass, Re, muc)
+              : force.Force::calcNonCoupled(p, td, dt, mass, Re, muc);
         }
+
+        //- A force that does not declare the sum's member is not in its
+        //  list: no code for it in the sum's loop
+        template<bool coupled, class Force>
+        static inline void add
+        (
+            forceSuSp&, const forceType&, const parcelType&,
+            const trackingData&, const scalar, const scalar, const scalar,
+            const scalar, std::false_type
+        )
+        {}
+
+        //- Add massAdd of force f, called directly by its class
+        template<class Force>
+        static inline void addMass
+        (
+            scalar& massEff, const forceType& f, const parcelType& p,
+            const trackingData& td, const scalar mass, std::true_type
+        )
+        {
+            massEff += static_cast<const Force&>(f).Force::massAdd(p, td, mass);
+        }
+
+        //- A force that does not declare massAdd adds no mass
+        template<class Force>
+        static inline void addMass
+        (
+            scalar&, const forceType&, const parcelType&, const trackingData&,
+            const scalar, std::false_type
+        )
+        {}
 
 
     // Private data
@@ -140,36 +194,15 @@ class ParcelForceList
         template<class Force>
         void enter(const kind k, const forceType& f)
         {
-            if
-            (
-                declares
-                <
-                    decltype(&Force::calcCoupled),
-                    decltype(&forceType::calcCoupled)
-                >()
-            )
+            if (contributes<true, Force>())
             {
                 coupled_.push_back({k, &f});
             }
-            if
-            (
-                declares
-                <
-                    decltype(&Force::calcNonCoupled),
-                    decltype(&forceType::calcNonCoupled)
-                >()
-            )
+            if (contributes<false, Force>())
             {
                 nonCoupled_.push_back({k, &f});
             }
-            if
-            (
-                declares
-                <
-                    decltype(&Force::massAdd),
-                    decltype(&forceType::massAdd)
-                >()
-            )
+            if (addsMass<Force>())
             {
                 massAdd_.push_back({k, &f});
             }
@@ -216,10 +249,14 @@ class ParcelForceList
                 {
                     #define addForce(Force, CloudType)                        \
                         case kind::Force:                                     \
-                            value += call<coupled>                            \
+                            add<coupled, Force<CloudType>>                    \
                             (                                                 \
-                                static_cast<const Force<CloudType>&>(*e.force), \
-                                p, td, dt, mass, Re, muc                      \
+                                value, *e.force, p, td, dt, mass, Re, muc,    \
+                                std::integral_constant                        \
+                                <                                             \
+                                    bool,                                     \
+                                    contributes<coupled, Force<CloudType>>()  \
+                                >()                                           \
                             );                                                \
                             break;
                     forAllLibraryParticleForces(addForce, CloudType)
@@ -320,10 +357,14 @@ public:
                 {
                     #define addMass(Force, CloudType)                         \
                         case kind::Force:                                     \
-                            massEff += addedMass                              \
+                            addMass<Force<CloudType>>                         \
                             (                                                 \
-                                static_cast<const Force<CloudType>&>(*e.force), \
-                                p, td, mass                                   \
+                                massEff, *e.force, p, td, mass,               \
+                                std::integral_constant                        \
+                                <                                             \
+                                    bool,                                     \
+                                    addsMass<Force<CloudType>>()              \
+                                >()                                           \
                             );                                                \
                             break;
                     forAllLibraryParticleForces(addMass, CloudType)

@@ -25,10 +25,11 @@ Description
         collisions: the stage samples each cell against the parcels as the
         motion left them;
       - over the parcels of this processor the moments of the collision
-        diagnostics: their number, mass, momentum, mass-weighted squared
-        velocity components and speed, and rotational energy, corrected
-        for each change of a parcel's velocity and spin the stage
-        announces, so that they are the moments after the collisions.
+        diagnostics: their number, mass-weighted squared velocity
+        components and speed, corrected for each change of a parcel's
+        velocity the stage announces, so that they are the moments after
+        the collisions.  Their mass, momentum and rotational energy are
+        the pass's shared motionSums, corrected in the same way.
 
 SourceFiles
     DSMCStepSums.H
@@ -54,7 +55,7 @@ namespace Foam
 template<class CloudType>
 class DSMCStepSums
 :
-    public motionSums<typename CloudType::parcelType, DSMCStepSums<CloudType>>
+    public trackingPass<typename CloudType::parcelType>::accumulator
 {
 public:
 
@@ -86,9 +87,10 @@ public:
 
 private:
 
-    friend class motionSums<parcelType, DSMCStepSums<CloudType>>;
-
     // Private Data
+
+        //- The pass's sums of the parcels' motion
+        const motionSums<parcelType>& motion_;
 
         //- Per cell, side by side (the stage reads them together)
         List<cellMajorants> cells_;
@@ -96,51 +98,8 @@ private:
         //- Over this processor's parcels, corrected for the collisions
         diagnosticMoments moments_;
 
-
-    // Private Member Functions (called by motionSums)
-
-        void resetCells(const label nCells)
-        {
-            cells_.setSize(nCells);
-            cells_ =
-                cellMajorants
-                {
-                    vector::uniform(GREAT), vector::uniform(-GREAT), 0, 0, 0
-                };
-            moments_ = diagnosticMoments{0, Zero, 0};
-        }
-
-        void addParcel(const parcelType& p, const scalar np, const scalar m)
-        {
-            cellMajorants& cell = cells_[p.cell()];
-            const vector& U = p.U();
-            const scalar wm = np*m;
-
-            cell.UMin = min(cell.UMin, U);
-            cell.UMax = max(cell.UMax, U);
-            cell.dMax = max(cell.dMax, p.d());
-            cell.wMax = max(cell.wMax, np);
-            cell.particles += np;
-            ++moments_.nParcels;
-            moments_.massU2 += wm*cmptMultiply(U, U);
-            moments_.massSpeed += wm*mag(U);
-        }
-
-        void changedParcel
-        (
-            const parcelType& p,
-            const scalar np,
-            const scalar m
-        )
-        {
-            const vector& U0 = this->changingU();
-            const vector& U = p.U();
-            const scalar wm = np*m;
-
-            moments_.massU2 +=
-                wm*(cmptMultiply(U, U) - cmptMultiply(U0, U0));
-            moments_.massSpeed += wm*(mag(U) - mag(U0));
-        }
+        //- Velocity of the parcel being changed
+        vector changingU_;
 
 
 public:
@@ -150,9 +109,11 @@ public:
         //- Register with pass
         explicit DSMCStepSums(trackingPass<parcelType>& pass)
         :
-            motionSums<parcelType, DSMCStepSums<CloudType>>(pass)
+            trackingPass<parcelType>::accumulator(pass),
+            motion_(motionSums<parcelType>::New(pass)),
+            changingU_(Zero)
         {
-            resetCells(0);
+            reset(0);
         }
 
 
@@ -171,6 +132,60 @@ public:
         {
             return moments_;
         }
+
+        //- The motion of this processor's parcels, after the collisions
+        const typename motionSums<parcelType>::motion& parcels() const
+        {
+            return motion_.parcels();
+        }
+
+
+        // The tracking pass
+
+            virtual void reset(const label nCells)
+            {
+                cells_.setSize(nCells);
+                cells_ =
+                    cellMajorants
+                    {
+                        vector::uniform(GREAT), vector::uniform(-GREAT),
+                        0, 0, 0
+                    };
+                moments_ = diagnosticMoments{0, Zero, 0};
+            }
+
+            virtual void add(const parcelType& p)
+            {
+                const scalar np = p.nParticle();
+                const scalar wm = np*p.mass();
+                cellMajorants& cell = cells_[p.cell()];
+                const vector& U = p.U();
+
+                cell.UMin = min(cell.UMin, U);
+                cell.UMax = max(cell.UMax, U);
+                cell.dMax = max(cell.dMax, p.d());
+                cell.wMax = max(cell.wMax, np);
+                cell.particles += np;
+                ++moments_.nParcels;
+                moments_.massU2 += wm*cmptMultiply(U, U);
+                moments_.massSpeed += wm*mag(U);
+            }
+
+            virtual void changing(const parcelType& p)
+            {
+                changingU_ = p.U();
+            }
+
+            virtual void changed(const parcelType& p)
+            {
+                const vector& U0 = changingU_;
+                const vector& U = p.U();
+                const scalar wm = p.nParticle()*p.mass();
+
+                moments_.massU2 +=
+                    wm*(cmptMultiply(U, U) - cmptMultiply(U0, U0));
+                moments_.massSpeed += wm*(mag(U) - mag(U0));
+            }
 };
 
 
