@@ -48,6 +48,7 @@ SourceFiles
 #include "objectRegistry.H"
 #include "DynamicList.H"
 #include "PtrList.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -127,8 +128,9 @@ public:
         //- Zero the sums, for a mesh of nCells cells
         virtual void reset(const label nCells) = 0;
 
-        //- Add parcel p, where it ends its step
-        virtual void add(const ParcelType& p) = 0;
+        //- Add the parcels of a batch, in order, each where it ended its
+        //  step (parcelSums: each by the accumulator's addParcel)
+        virtual void add(const UList<const ParcelType*>& batch) = 0;
 
         //- Parcel p is about to be changed after the pass: keep what the
         //  sums hold of it ...
@@ -138,6 +140,33 @@ public:
         //- ... and was changed: correct the sums for the change
         virtual void changed(const ParcelType& p)
         {}
+    };
+
+
+    //- An accumulator Acc that adds one parcel p by Acc::addParcel(p): the
+    //  pass gives it the parcels a batch at a time, with one virtual call
+    //  a batch, and the batch's loop calls addParcel directly
+    template<class Acc>
+    class parcelSums
+    :
+        public accumulator
+    {
+    public:
+
+        //- Register with pass
+        explicit parcelSums(trackingPass& pass)
+        :
+            accumulator(pass)
+        {}
+
+        virtual void add(const UList<const ParcelType*>& batch)
+        {
+            Acc& acc = static_cast<Acc&>(*this);
+            for (const ParcelType* p : batch)
+            {
+                acc.Acc::addParcel(*p);
+            }
+        }
     };
 
 
@@ -185,6 +214,13 @@ private:
         //- Parcels added since the accumulators were reset
         label nAdded_;
 
+        //- The parcels that ended their step and are not yet added: a
+        //  batch of the last ones moved, still in cache when it is added
+        FixedList<const ParcelType*, 64> batch_;
+
+        //- The batch's size
+        label nBatch_;
+
         //- The shared accumulators, which the pass holds (after the lists
         //  above: they leave them when they are destroyed)
         PtrList<accumulator> shared_;
@@ -226,6 +262,23 @@ private:
                 a->reset(nCells);
             }
             nAdded_ = 0;
+            nBatch_ = 0;
+        }
+
+        //- Every accumulator adds the batch
+        void addBatch()
+        {
+            if (!nBatch_)
+            {
+                return;
+            }
+            const UList<const ParcelType*> batch(batch_.begin(), nBatch_);
+            for (accumulator* a : accumulators_)
+            {
+                a->add(batch);
+            }
+            nAdded_ += nBatch_;
+            nBatch_ = 0;
         }
 
         //- The changes pending now are those of the pass
@@ -260,7 +313,8 @@ public:
                     IOobject::NO_WRITE
                 )
             ),
-            nAdded_(0)
+            nAdded_(0),
+            nBatch_(0)
         {}
 
         //- The pass of a cloud (its registry), made at the first ask
@@ -293,19 +347,22 @@ public:
                 }
             }
 
-            //- Parcel p ended its step: every accumulator adds it
+            //- Parcel p ended its step: every accumulator adds it, with
+            //  the batch it joins (by the end of the pass, the latest)
             inline void add(const ParcelType& p)
             {
-                for (accumulator* a : accumulators_)
+                batch_[nBatch_++] = &p;
+                if (nBatch_ == batch_.size())
                 {
-                    a->add(p);
+                    addBatch();
                 }
-                ++nAdded_;
             }
 
-            //- End a pass: the pending changes were given
+            //- End a pass: the parcels are added, the pending changes were
+            //  given
             void end()
             {
+                addBatch();
                 for (startOfStep* c : pending_)
                 {
                     c->given();
@@ -313,7 +370,8 @@ public:
                 pending_.clear();
             }
 
-            //- Parcels added since the sums were zeroed
+            //- Parcels added since the sums were zeroed (by the end of the
+            //  pass)
             label nAdded() const
             {
                 return nAdded_;
@@ -365,6 +423,7 @@ public:
                 {
                     add(p);
                 }
+                addBatch();
             }
 
 

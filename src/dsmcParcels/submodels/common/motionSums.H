@@ -45,7 +45,10 @@ namespace Foam
 template<class ParcelType>
 class motionSums
 :
-    public trackingPass<ParcelType>::accumulator
+    public trackingPass<ParcelType>::template parcelSums
+    <
+        motionSums<ParcelType>
+    >
 {
 public:
 
@@ -77,7 +80,7 @@ public:
         //- Register with pass (the pass makes it: New)
         explicit motionSums(trackingPass<ParcelType>& pass)
         :
-            trackingPass<ParcelType>::accumulator(pass),
+            trackingPass<ParcelType>::template parcelSums<motionSums>(pass),
             parcels_{0, Zero, 0},
             changingU_(Zero),
             changingOmega_(Zero)
@@ -106,7 +109,8 @@ public:
                 parcels_ = motion{0, Zero, 0};
             }
 
-            virtual void add(const ParcelType& p)
+            //- Add parcel p, where it ended its step
+            void addParcel(const ParcelType& p)
             {
                 const scalar np = p.nParticle();
                 const scalar m = p.mass();

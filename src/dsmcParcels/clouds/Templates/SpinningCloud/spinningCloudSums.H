@@ -58,7 +58,10 @@ namespace Foam
 template<class ParcelType>
 class spinningCloudSums
 :
-    public trackingPass<ParcelType>::accumulator
+    public trackingPass<ParcelType>::template parcelSums
+    <
+        spinningCloudSums<ParcelType>
+    >
 {
 public:
 
@@ -143,7 +146,10 @@ public:
             const bool collisionMoments
         )
         :
-            trackingPass<ParcelType>::accumulator(pass),
+            trackingPass<ParcelType>::template parcelSums
+            <
+                spinningCloudSums
+            >(pass),
             motion_(motionSums<ParcelType>::New(pass)),
             collisionMoments_(collisionMoments),
             changingU_(Zero)
@@ -186,7 +192,8 @@ public:
                 resetCells(nCells);
             }
 
-            virtual void add(const ParcelType& p)
+            //- Add parcel p, where it ended its step
+            void addParcel(const ParcelType& p)
             {
                 const scalar np = p.nParticle();
                 const scalar m = p.mass();

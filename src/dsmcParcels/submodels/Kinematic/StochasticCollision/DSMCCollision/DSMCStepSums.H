@@ -55,7 +55,10 @@ namespace Foam
 template<class CloudType>
 class DSMCStepSums
 :
-    public trackingPass<typename CloudType::parcelType>::accumulator
+    public trackingPass<typename CloudType::parcelType>::template parcelSums
+    <
+        DSMCStepSums<CloudType>
+    >
 {
 public:
 
@@ -109,7 +112,10 @@ public:
         //- Register with pass
         explicit DSMCStepSums(trackingPass<parcelType>& pass)
         :
-            trackingPass<parcelType>::accumulator(pass),
+            trackingPass<parcelType>::template parcelSums
+            <
+                DSMCStepSums
+            >(pass),
             motion_(motionSums<parcelType>::New(pass)),
             changingU_(Zero)
         {
@@ -154,7 +160,8 @@ public:
                 moments_ = diagnosticMoments{0, Zero, 0};
             }
 
-            virtual void add(const parcelType& p)
+            //- Add parcel p, where it ended its step
+            void addParcel(const parcelType& p)
             {
                 const scalar np = p.nParticle();
                 const scalar wm = np*p.mass();
