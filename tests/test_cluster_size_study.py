@@ -19,7 +19,7 @@ STUDIES = Path(__file__).resolve().parents[1] / "studies"
 sys.path.insert(0, str(STUDIES))
 
 from cluster_size_study.matrix import DEPTH, run_name, study_specs  # noqa: E402
-from cluster_size_study.results import STATISTICS, agreement  # noqa: E402
+from cluster_size_study.results import STATISTICS, agreement, convergence  # noqa: E402
 
 sys.path.insert(0, str(STUDIES))
 import cluster_size  # noqa: E402  (studies/cluster_size.py, the driver)
@@ -115,3 +115,27 @@ def test_the_parcels_per_cell_axis_and_the_200um_exponent_on_a_tiny_matrix(tmp_p
     text = (results / "README.md").read_text()
     assert "## Fewer parcels per cell" in text and "**(d) The exponent against l_R:** each run" in text
     report("cluster-size study, parcels-per-cell axis and 200 um on a tiny matrix", 0.0, wall)
+
+
+def test_the_grid_verdict_pairs_the_finest_grids_of_each_width_and_parcels_per_cell():
+    """Verdict (a) at the matrix's parcels per cell compares the two finest grids of each width
+    (40 and 80 at b = 5 mm when 160 has only fewer parcels), and at fewer parcels per cell only
+    where two grids ran with them (160 against 80 at 4 parcels per cell; 2 has one grid)."""
+    specs = [*study_specs(cells=(40, 80), widths=(None, 0.005)),
+             *study_specs(cells=(80, 160), widths=(0.005,), parcels_per_cell=(4,)),
+             *study_specs(cells=(80,), widths=(0.005,), parcels_per_cell=(2,))]
+
+    def result(value: float) -> dict:
+        stats = {key: {"value": value, "ci95": 0.1} for key in STATISTICS}
+        return {"statistics": stats, "correlation": stats}
+
+    values = {run_name(40, None): 1.0, run_name(80, None): 1.05, run_name(40, 0.005): 1.0,
+              run_name(80, 0.005): 2.0, run_name(80, 0.005, 4): 2.0, run_name(160, 0.005, 4): 2.05,
+              run_name(80, 0.005, 2): 3.0}
+    verdicts = convergence(specs, {name: result(v) for name, v in values.items()})
+    assert list(verdicts) == ["none", "b5mm", "b5mm at 4 parcels per cell"]
+    assert verdicts["b5mm"]["compared"] == [40, 80] and verdicts["b5mm at 4 parcels per cell"]["compared"] == [80, 160]
+    assert all(a["agree"] for a in verdicts["none"]["statistics"].values())
+    assert not any(a["agree"] for a in verdicts["b5mm"]["statistics"].values())
+    assert all(a["agree"] for a in verdicts["b5mm at 4 parcels per cell"]["statistics"].values())
+    assert verdicts["b5mm at 4 parcels per cell"]["statistics"]["d_cl"]["relative"] == pytest.approx(0.05 / 2.0)

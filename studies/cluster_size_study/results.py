@@ -4,6 +4,7 @@ width, values with 95 % intervals) and the verdicts on its four questions.
 (a) At a fixed filter width, does each statistic converge with the grid?
     The verdict compares the two finest grids run at that width: they agree
     when their difference is within the two intervals combined in quadrature.
+    The same at fewer parcels per cell, where two grids were run with them.
 (b) How do the converged values depend on b?  A power of b fitted in
     log-log space to the finest grid's values at every b > 0 (the intervals
     as known 1-sigma errors of the logarithm), with its 95 % interval.
@@ -124,18 +125,32 @@ def agreement(a: tuple[float, float], b: tuple[float, float]) -> dict[str, Any]:
             "agree": bool(known and abs(difference) <= ci), "known": known}
 
 
+def convergence_label(width: float | None, parcels_per_cell: float) -> str:
+    """The key of a width's verdict (a): its filter label, with the parcels per cell where not the matrix's."""
+    label = filter_label(width)
+    return label if parcels_per_cell == PARCELS_PER_CELL else f"{label} at {parcels_per_cell:g} parcels per cell"
+
+
 def convergence(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]]) -> dict[str, Any]:
-    """Question (a): per filter width and statistic, the two finest grids' agreement."""
+    """Question (a): per filter width and statistic, the two finest grids' agreement: at PARCELS_PER_CELL
+    for every width of the matrix, and at fewer parcels per cell where two grids ran with them."""
     out: dict[str, Any] = {}
-    for b in sorted({_width(s) for s in specs}, key=lambda w: -1.0 if w is None else w):
-        done = sorted((s for s in specs if _width(s) == b and s.name in per_run), key=_cells)
-        entry: dict[str, Any] = {"grids": [_cells(s) for s in done]}
+    reference = [s for s in specs if _particles(s) == REFERENCE_PARTICLES]
+    groups = sorted({(_width(s), _ppc(s)) for s in reference},
+                    key=lambda g: (g[1] != PARCELS_PER_CELL, -1.0 if g[0] is None else g[0], -g[1]))
+    for b, ppc in groups:
+        done = sorted((s for s in reference if _width(s) == b and _ppc(s) == ppc and s.name in per_run),
+                      key=_cells)
+        if ppc != PARCELS_PER_CELL and len(done) < 2:
+            continue
+        entry: dict[str, Any] = {"filter": filter_label(b), "parcels_per_cell": ppc,
+                                 "grids": [_cells(s) for s in done]}
         if len(done) >= 2:
             coarse, fine = done[-2], done[-1]
             entry["compared"] = [_cells(coarse), _cells(fine)]
             entry["statistics"] = {key: agreement(_value(per_run[fine.name], key), _value(per_run[coarse.name], key))
                                    for key in STATISTICS}
-        out[filter_label(b)] = entry
+        out[convergence_label(b, ppc)] = entry
     return out
 
 
@@ -303,7 +318,8 @@ def _verdicts(converged: dict[str, Any], widths: dict[str, Any], sizes: list[dic
     if not fits:
         lines.append(f"- pending: fewer than two filter widths have a finished run ({widths['widths']})")
     for key, f in fits.items():
-        unsettled = [label for label, entry in converged.items() if label != "none"
+        unsettled = [label for label, entry in converged.items()
+                     if entry["filter"] != "none" and entry["parcels_per_cell"] == PARCELS_PER_CELL
                      and not entry.get("statistics", {}).get(key, {}).get("agree", False)]
         caveat = (f"; provisional: not converged with the grid at {', '.join(unsettled)}" if unsettled
                   else "; each width converged with the grid")
@@ -324,7 +340,7 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
     """Analyse the finished runs; write record.json and README.md into ``results``."""
     per_run = analyse_runs(specs, runs, results, say)
     grid_by_width = main_matrix(specs)
-    converged = convergence(grid_by_width, per_run)
+    converged = convergence(specs, per_run)
     widths = width_dependence(grid_by_width, per_run)
     axis = parcels_per_cell_axis(specs, per_run)
     sizes = size_exponents(specs, per_run)
