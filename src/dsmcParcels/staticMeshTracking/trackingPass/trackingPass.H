@@ -129,7 +129,7 @@ public:
         virtual void reset(const label nCells) = 0;
 
         //- Add the parcels of a batch, in order, each where it ended its
-        //  step (parcelSums: each by the accumulator's addParcel)
+        //  step (parcelAccumulator: each by the accumulator's addParcel)
         virtual void add(const UList<const ParcelType*>& batch) = 0;
 
         //- Parcel p is about to be changed after the pass: keep what the
@@ -147,14 +147,14 @@ public:
     //  pass gives it the parcels a batch at a time, with one virtual call
     //  a batch, and the batch's loop calls addParcel directly
     template<class Acc>
-    class parcelSums
+    class parcelAccumulator
     :
         public accumulator
     {
     public:
 
         //- Register with pass
-        explicit parcelSums(trackingPass& pass)
+        explicit parcelAccumulator(trackingPass& pass)
         :
             accumulator(pass)
         {}

@@ -45,7 +45,7 @@ namespace Foam
 template<class ParcelType>
 class motionSums
 :
-    public trackingPass<ParcelType>::template parcelSums
+    public trackingPass<ParcelType>::template parcelAccumulator
     <
         motionSums<ParcelType>
     >
@@ -80,7 +80,10 @@ public:
         //- Register with pass (the pass makes it: New)
         explicit motionSums(trackingPass<ParcelType>& pass)
         :
-            trackingPass<ParcelType>::template parcelSums<motionSums>(pass),
+            trackingPass<ParcelType>::template parcelAccumulator
+            <
+                motionSums
+            >(pass),
             parcels_{0, Zero, 0},
             changingU_(Zero),
             changingOmega_(Zero)

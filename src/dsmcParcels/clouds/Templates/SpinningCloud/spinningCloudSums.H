@@ -58,7 +58,7 @@ namespace Foam
 template<class ParcelType>
 class spinningCloudSums
 :
-    public trackingPass<ParcelType>::template parcelSums
+    public trackingPass<ParcelType>::template parcelAccumulator
     <
         spinningCloudSums<ParcelType>
     >
@@ -146,7 +146,7 @@ public:
             const bool collisionMoments
         )
         :
-            trackingPass<ParcelType>::template parcelSums
+            trackingPass<ParcelType>::template parcelAccumulator
             <
                 spinningCloudSums
             >(pass),

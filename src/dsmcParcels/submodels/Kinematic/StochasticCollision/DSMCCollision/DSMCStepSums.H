@@ -55,10 +55,8 @@ namespace Foam
 template<class CloudType>
 class DSMCStepSums
 :
-    public trackingPass<typename CloudType::parcelType>::template parcelSums
-    <
-        DSMCStepSums<CloudType>
-    >
+    public trackingPass<typename CloudType::parcelType>::
+        template parcelAccumulator<DSMCStepSums<CloudType>>
 {
 public:
 
@@ -112,7 +110,7 @@ public:
         //- Register with pass
         explicit DSMCStepSums(trackingPass<parcelType>& pass)
         :
-            trackingPass<parcelType>::template parcelSums
+            trackingPass<parcelType>::template parcelAccumulator
             <
                 DSMCStepSums
             >(pass),
