@@ -19,7 +19,7 @@ STUDIES = Path(__file__).resolve().parents[1] / "studies"
 sys.path.insert(0, str(STUDIES))
 
 from cluster_size_study.matrix import DEPTH, run_name, study_specs  # noqa: E402
-from cluster_size_study.results import STATISTICS, agreement, convergence  # noqa: E402
+from cluster_size_study.results import STATISTICS, agreement, convergence, statistic_tables  # noqa: E402
 
 sys.path.insert(0, str(STUDIES))
 import cluster_size  # noqa: E402  (studies/cluster_size.py, the driver)
@@ -57,8 +57,10 @@ def test_the_study_runs_and_analyses_a_tiny_matrix(tmp_path, capsys):
         assert values["slip_velocity"]["value"] is not None
         length = values["correlation_length_y"]["value"]
         assert length is None or 0 < length < 0.01  # within the box, or too long for it to measure
+    assert record["total_core_time"] == pytest.approx(record["total_wall_time"], rel=1e-9)  # serial runs
     text = (results / "README.md").read_text()
     assert "### correlation length across the flow (m)" in text and "**(a)" in text
+    assert "| window (tau_R) | ranks | wall time (h) | core time (h) |" in text
     report("cluster-size study, tiny matrix", 0.0, wall)
     capsys.readouterr()
     assert cluster_size.main(args) == 0
@@ -139,3 +141,7 @@ def test_the_grid_verdict_pairs_the_finest_grids_of_each_width_and_parcels_per_c
     assert not any(a["agree"] for a in verdicts["b5mm"]["statistics"].values())
     assert all(a["agree"] for a in verdicts["b5mm at 4 parcels per cell"]["statistics"].values())
     assert verdicts["b5mm at 4 parcels per cell"]["statistics"]["d_cl"]["relative"] == pytest.approx(0.05 / 2.0)
+    table = statistic_tables(specs, {name: result(v) for name, v in values.items()})
+    rows = [line.split(" | ")[0].lstrip("| ") for line in table[:table.index("", 2)] if line.startswith("| ")]
+    assert rows == ["filter", "none", "b5mm", "b5mm at 4 parcels per cell"]  # no row for 2: one grid
+    assert table[6] == "| b5mm at 4 parcels per cell | not run | 2 ± 0.1 | 2.05 ± 0.1 |"

@@ -131,18 +131,27 @@ def convergence_label(width: float | None, parcels_per_cell: float) -> str:
     return label if parcels_per_cell == PARCELS_PER_CELL else f"{label} at {parcels_per_cell:g} parcels per cell"
 
 
+def grid_groups(specs: Sequence[RunSpec],
+                per_run: dict[str, dict[str, Any]]) -> list[tuple[float | None, float, list[RunSpec]]]:
+    """The reference particles' runs by (filter width, parcels per cell), each with its runs over the
+    grids: every width at PARCELS_PER_CELL, and fewer parcels per cell where two grids finished."""
+    reference = [s for s in specs if _particles(s) == REFERENCE_PARTICLES]
+    keys = sorted({(_width(s), _ppc(s)) for s in reference},
+                  key=lambda g: (g[1] != PARCELS_PER_CELL, -1.0 if g[0] is None else g[0], -g[1]))
+    groups = []
+    for b, ppc in keys:
+        runs = sorted((s for s in reference if _width(s) == b and _ppc(s) == ppc), key=_cells)
+        if ppc == PARCELS_PER_CELL or sum(s.name in per_run for s in runs) >= 2:
+            groups.append((b, ppc, runs))
+    return groups
+
+
 def convergence(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]]) -> dict[str, Any]:
     """Question (a): per filter width and statistic, the two finest grids' agreement: at PARCELS_PER_CELL
     for every width of the matrix, and at fewer parcels per cell where two grids ran with them."""
     out: dict[str, Any] = {}
-    reference = [s for s in specs if _particles(s) == REFERENCE_PARTICLES]
-    groups = sorted({(_width(s), _ppc(s)) for s in reference},
-                    key=lambda g: (g[1] != PARCELS_PER_CELL, -1.0 if g[0] is None else g[0], -g[1]))
-    for b, ppc in groups:
-        done = sorted((s for s in reference if _width(s) == b and _ppc(s) == ppc and s.name in per_run),
-                      key=_cells)
-        if ppc != PARCELS_PER_CELL and len(done) < 2:
-            continue
+    for b, ppc, runs in grid_groups(specs, per_run):
+        done = [s for s in runs if s.name in per_run]
         entry: dict[str, Any] = {"filter": filter_label(b), "parcels_per_cell": ppc,
                                  "grids": [_cells(s) for s in done]}
         if len(done) >= 2:
@@ -244,23 +253,36 @@ def _fmt(value: float, ci: float) -> str:
     return f"{value:.4g} ± {ci:.2g}" if math.isfinite(ci) else f"{value:.4g}"
 
 
-def _tables(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]]) -> list[str]:
-    grids = sorted({_cells(s) for s in specs})
-    widths = sorted({_width(s) for s in specs}, key=lambda w: -1.0 if w is None else w)
-    by = {(_cells(s), _width(s)): s.name for s in specs}
+def statistic_tables(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]]) -> list[str]:
+    """Grid by filter width for each statistic: a row per group of verdict (a)."""
+    groups = grid_groups(specs, per_run)
+    grids = sorted({_cells(s) for _, _, runs in groups for s in runs})
     lines: list[str] = []
     for key, (label, unit) in STATISTICS.items():
         lines += [f"### {label}" + (f" ({unit})" if unit else ""), "",
                   "| filter | " + " | ".join(f"{n} cells" for n in grids) + " |",
                   "|---|" + "---|" * len(grids)]
-        for b in widths:
-            cells = []
-            for n in grids:
-                name = by.get((n, b))
-                cells.append(_fmt(*_value(per_run[name], key)) if name in per_run else "not run")
-            lines.append(f"| {filter_label(b)} | " + " | ".join(cells) + " |")
+        for b, ppc, runs in groups:
+            by_cells = {_cells(s): s.name for s in runs}
+            cells = [_fmt(*_value(per_run[by_cells[n]], key)) if by_cells.get(n) in per_run else "not run"
+                     for n in grids]
+            lines.append(f"| {convergence_label(b, ppc)} | " + " | ".join(cells) + " |")
         lines.append("")
     return lines
+
+
+def _ranks(result: dict[str, Any]) -> str:
+    """The ranks the run's segments ran on, e.g. "1, 2" for one resumed decomposed."""
+    ranks = [int(s.get("ranks", 1)) for s in result["record"].get("segments", [])]
+    return ", ".join(str(r) for r in sorted(set(ranks))) or str(result["record"].get("ranks", 1))
+
+
+def core_time(result: dict[str, Any]) -> float:
+    """The run's core seconds: each segment's wall time times its ranks."""
+    segments = result["record"].get("segments", [])
+    if not segments:
+        return result["wall_time"] * int(result["record"].get("ranks", 1))
+    return sum(float(s.get("wall_time", 0.0)) * int(s.get("ranks", 1)) for s in segments)
 
 
 def _ppc_lines(axis: list[dict[str, Any]]) -> list[str]:
@@ -358,6 +380,7 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
         "runs": {name: {"wall_time": r["wall_time"], "window": r["window"],
                         "params": r["record"]["spec"]["params"]} for name, r in per_run.items()},
         "total_wall_time": sum(r["wall_time"] for r in per_run.values()),
+        "total_core_time": sum(core_time(r) for r in per_run.values()),
     }
     (results / "record.json").write_text(json.dumps(json_safe(document), indent=1, allow_nan=False) + "\n")
     lines = [
@@ -370,10 +393,17 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
         "with their 95 % intervals.", "",
         f"Runs finished: {len(per_run)} of {len(specs)}; missing: {', '.join(document['runs_missing']) or 'none'}.",
         "", *_verdicts(converged, widths, sizes), *_ppc_lines(axis),
-        f"## Tables (61.3 um, {PARCELS_PER_CELL:g} parcels per cell)", "", *_tables(grid_by_width, per_run),
-        "## Runs", "", "| run | cells | filter | parcels | window (tau_R) | wall time (h) |", "|---|---|---|---|---|---|",
+        f"## Tables (61.3 um, {PARCELS_PER_CELL:g} parcels per cell unless a row says)", "",
+        *statistic_tables(specs, per_run),
+        "## Runs", "",
+        f"{len(per_run)} runs: {document['total_wall_time'] / 3600:.2f} h of wall time, "
+        f"{document['total_core_time'] / 3600:.2f} h of core time (wall time times ranks).", "",
+        "| run | cells | filter | parcels | window (tau_R) | ranks | wall time (h) | core time (h) |",
+        "|---|---|---|---|---|---|---|---|",
         *[f"| {s.name} | {_cells(s)} | {filter_label(_width(s))} | {s.params.parcels} | "
-          f"{per_run[s.name]['window']['length_tau_R']:.0f} | {per_run[s.name]['wall_time'] / 3600:.2f} |"
+          f"{per_run[s.name]['window']['length_tau_R']:.0f} | "
+          f"{_ranks(per_run[s.name])} | "
+          f"{per_run[s.name]['wall_time'] / 3600:.2f} | {core_time(per_run[s.name]) / 3600:.2f} |"
           for s in specs if s.name in per_run], "",
     ]
     (results / "README.md").write_text("\n".join(lines))
