@@ -37,6 +37,13 @@ def test_the_matrix_fixes_the_depth_and_the_parcels_per_cell():
     assert fine.particles_per_parcel == pytest.approx(coarse.particles_per_parcel / 4, rel=1e-12)
 
 
+def test_an_unknown_particle_size_is_refused_with_the_known_ones():
+    from dsmcparcel.sweep import SweepError
+
+    with pytest.raises(SweepError, match="particles 'd100um': one of d61um, d200um"):
+        study_specs(particles=["d100um"])
+
+
 def test_agreement_is_within_the_combined_interval():
     assert agreement((1.0, 0.3), (1.4, 0.3))["agree"]  # 0.4 <= 0.42
     assert not agreement((1.0, 0.2), (1.4, 0.2))["agree"]  # 0.4 > 0.28

@@ -33,7 +33,8 @@ import pytest
 from conftest import report
 from conftest import ROOT
 from dsmcparcel.riser import PRESETS, RiserParameters
-from dsmcparcel.runs import RUN_RECORD, RunError, RunSpec, execute_run, latest_complete_time, read_record, run_state
+from dsmcparcel.runs import (RUN_RECORD, RunError, RunSpec, core_time, execute_run, latest_complete_time,
+                             read_record, run_state)
 from dsmcparcel.runstats import read_riser_series, read_snapshots
 from dsmcparcel.writes import MARKER, processor_folders
 from dsmcparcel.sweep import MATRIX_RECORD, SweepError, run_matrix
@@ -714,3 +715,10 @@ def test_time_left_is_measured_per_particle_size_and_shared_among_jobs():
     forecast.finished("b1", 30.0)   # 3 s a unit for size 2
     # a2: 20 x 10 s; b2: 40 x 3 s; c2 (no finished run of its size): 10 x median(10, 3) s; c1: 60 s left
     assert forecast.left(["a2", "b2", "c2"], running) == pytest.approx((200 + 120 + 65 + 60) / 2)
+
+
+def test_a_runs_core_time_counts_each_segment_on_its_ranks():
+    """A run resumed on 2 ranks costs two cores for that segment; a segment still open counts nothing."""
+    record = {"segments": [{"wall_time": 100.0, "ranks": 1}, {"wall_time": 50.0, "ranks": 2},
+                           {"wall_time": None, "ranks": 2}]}
+    assert core_time(record) == 200.0

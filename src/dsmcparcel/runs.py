@@ -54,6 +54,7 @@ __all__ = [
     "RunStopped",
     "committed_record",
     "committed_result_path",
+    "core_time",
     "execute_run",
     "latest_complete_time",
     "project_commit",
@@ -149,6 +150,12 @@ def read_record(case: Path) -> dict[str, Any] | None:
         return json.loads(path.read_text())
     except json.JSONDecodeError as error:
         raise RunError(f"{path}: not a run record ({error})") from error
+
+
+def core_time(record: dict[str, Any]) -> float:
+    """A run's core seconds: each segment's wall time times its ranks (its ``wall_time`` is the sum
+    of the segments' wall times)."""
+    return sum((s["wall_time"] or 0.0) * s["ranks"] for s in record.get("segments", []))
 
 
 def committed_result_path(results: Path, name: str) -> Path:

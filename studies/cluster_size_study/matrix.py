@@ -65,17 +65,21 @@ def _rounded(value: float, unit: float) -> float:
     return round(round(value / unit) * unit, 12)
 
 
-def box_scale(particles: str) -> float:
-    """The factor of a size's box over Fig. 2's: sqrt(l_R / l_R(61.3 um)) = v_t / v_t(61.3 um)."""
+def _terminal_velocity(particles: str) -> float:
+    """The terminal velocity of one of the study's sizes; SweepError naming them for another."""
     if particles not in PRESETS or particles not in PARTICLES:
         raise SweepError(f"{STUDY}: particles {particles!r}: one of {', '.join(PARTICLES)}")
-    return PRESETS[particles].terminal_velocity / PRESETS[REFERENCE_PARTICLES].terminal_velocity
+    return PRESETS[particles].terminal_velocity
+
+
+def box_scale(particles: str) -> float:
+    """The factor of a size's box over Fig. 2's: sqrt(l_R / l_R(61.3 um)) = v_t / v_t(61.3 um)."""
+    return _terminal_velocity(particles) / _terminal_velocity(REFERENCE_PARTICLES)
 
 
 def time_scale(particles: str) -> float:
     """The factor of a size's simulated time over the 61.3 um runs': tau_R / tau_R(61.3 um)."""
-    return (relaxation_time(PRESETS[particles].terminal_velocity)
-            / relaxation_time(PRESETS[REFERENCE_PARTICLES].terminal_velocity))
+    return relaxation_time(_terminal_velocity(particles)) / relaxation_time(_terminal_velocity(REFERENCE_PARTICLES))
 
 
 def run_params(cells: int, width: float | None, parcels_per_cell: float = PARCELS_PER_CELL,
@@ -107,7 +111,6 @@ def study_specs(cells: Iterable[int] = CELLS, widths: Iterable[float | None] = F
         raise SweepError(f"{STUDY}: the end time and the box must be positive")
     specs = []
     for size in particles:
-        box_scale(size)  # refuses a size the study does not know, with the ones it does
         duration = time_scale(size)
         snapshot = _rounded(min(SNAPSHOT_INTERVAL, end_time / 20) * duration, 1e-3)
         for n in cells:

@@ -40,7 +40,7 @@ from dsmcparcel.physics import relaxation_distance
 from dsmcparcel.powerlaw import fit_power_law
 from dsmcparcel.riser import PRESETS
 from dsmcparcel.report import json_safe
-from dsmcparcel.runs import RunSpec, committed_result_path, read_record
+from dsmcparcel.runs import RunSpec, committed_result_path, core_time, read_record
 from dsmcparcel.runstats import StatisticsError, analyse_finished_run
 
 from .correlation import run_correlation_lengths
@@ -271,18 +271,9 @@ def statistic_tables(specs: Sequence[RunSpec], per_run: dict[str, dict[str, Any]
     return lines
 
 
-def _ranks(result: dict[str, Any]) -> str:
+def _ranks(record: dict[str, Any]) -> str:
     """The ranks the run's segments ran on, e.g. "1, 2" for one resumed decomposed."""
-    ranks = [int(s.get("ranks", 1)) for s in result["record"].get("segments", [])]
-    return ", ".join(str(r) for r in sorted(set(ranks))) or str(result["record"].get("ranks", 1))
-
-
-def core_time(result: dict[str, Any]) -> float:
-    """The run's core seconds: each segment's wall time times its ranks."""
-    segments = result["record"].get("segments", [])
-    if not segments:
-        return result["wall_time"] * int(result["record"].get("ranks", 1))
-    return sum(float(s.get("wall_time", 0.0)) * int(s.get("ranks", 1)) for s in segments)
+    return ", ".join(str(r) for r in sorted({s["ranks"] for s in record["segments"]}))
 
 
 def _ppc_lines(axis: list[dict[str, Any]]) -> list[str]:
@@ -380,7 +371,7 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
         "runs": {name: {"wall_time": r["wall_time"], "window": r["window"],
                         "params": r["record"]["spec"]["params"]} for name, r in per_run.items()},
         "total_wall_time": sum(r["wall_time"] for r in per_run.values()),
-        "total_core_time": sum(core_time(r) for r in per_run.values()),
+        "total_core_time": sum(core_time(r["record"]) for r in per_run.values()),
     }
     (results / "record.json").write_text(json.dumps(json_safe(document), indent=1, allow_nan=False) + "\n")
     lines = [
@@ -402,8 +393,8 @@ def write_results(specs: Sequence[RunSpec], runs: Path, results: Path,
         "|---|---|---|---|---|---|---|---|",
         *[f"| {s.name} | {_cells(s)} | {filter_label(_width(s))} | {s.params.parcels} | "
           f"{per_run[s.name]['window']['length_tau_R']:.0f} | "
-          f"{_ranks(per_run[s.name])} | "
-          f"{per_run[s.name]['wall_time'] / 3600:.2f} | {core_time(per_run[s.name]) / 3600:.2f} |"
+          f"{_ranks(per_run[s.name]['record'])} | "
+          f"{per_run[s.name]['wall_time'] / 3600:.2f} | {core_time(per_run[s.name]['record']) / 3600:.2f} |"
           for s in specs if s.name in per_run], "",
     ]
     (results / "README.md").write_text("\n".join(lines))
