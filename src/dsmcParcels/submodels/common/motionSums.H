@@ -104,6 +104,14 @@ public:
             return parcels_;
         }
 
+        //- The velocity of the parcel being changed, before the change:
+        //  every accumulator of the pass is told of it (changing) before
+        //  any is told it was changed, so the others read it here
+        const vector& changingU() const
+        {
+            return changingU_;
+        }
+
 
         // The tracking pass
 

@@ -108,31 +108,6 @@ private:
         //- Over this processor's parcels
         cloudTotals totals_;
 
-        //- Velocity of the parcel being changed
-        vector changingU_;
-
-
-    // Private Member Functions
-
-        void resetCells(const label nCells)
-        {
-            const label nMoments = collisionMoments_ ? nCells : 0;
-
-            cells_.volume.setSize(nCells);
-            cells_.mass.setSize(nCells);
-            cells_.particles.setSize(nCells);
-            cells_.particlesU.setSize(nCells);
-            cells_.particlesD2.setSize(nMoments);
-            cells_.particlesU2.setSize(nMoments);
-            cells_.volume = Zero;
-            cells_.mass = Zero;
-            cells_.particles = Zero;
-            cells_.particlesU = Zero;
-            cells_.particlesD2 = Zero;
-            cells_.particlesU2 = Zero;
-            totals_ = cloudTotals{0, 0, GREAT};
-        }
-
 
 public:
 
@@ -151,10 +126,9 @@ public:
                 spinningCloudSums
             >(pass),
             motion_(motionSums<ParcelType>::New(pass)),
-            collisionMoments_(collisionMoments),
-            changingU_(Zero)
+            collisionMoments_(collisionMoments)
         {
-            resetCells(0);
+            reset(0);
         }
 
 
@@ -189,7 +163,21 @@ public:
 
             virtual void reset(const label nCells)
             {
-                resetCells(nCells);
+                const label nMoments = collisionMoments_ ? nCells : 0;
+
+                cells_.volume.setSize(nCells);
+                cells_.mass.setSize(nCells);
+                cells_.particles.setSize(nCells);
+                cells_.particlesU.setSize(nCells);
+                cells_.particlesD2.setSize(nMoments);
+                cells_.particlesU2.setSize(nMoments);
+                cells_.volume = Zero;
+                cells_.mass = Zero;
+                cells_.particles = Zero;
+                cells_.particlesU = Zero;
+                cells_.particlesD2 = Zero;
+                cells_.particlesU2 = Zero;
+                totals_ = cloudTotals{0, 0, GREAT};
             }
 
             //- Add parcel p, where it ended its step
@@ -215,17 +203,12 @@ public:
                 }
             }
 
-            virtual void changing(const ParcelType& p)
-            {
-                changingU_ = p.U();
-            }
-
             virtual void changed(const ParcelType& p)
             {
                 const scalar np = p.nParticle();
                 const scalar m = p.mass();
                 const label celli = p.cell();
-                const vector& U0 = changingU_;
+                const vector& U0 = motion_.changingU();
                 const vector& U = p.U();
 
                 cells_.particlesU[celli] += np*(U - U0);

@@ -99,9 +99,6 @@ private:
         //- Over this processor's parcels, corrected for the collisions
         diagnosticMoments moments_;
 
-        //- Velocity of the parcel being changed
-        vector changingU_;
-
 
 public:
 
@@ -114,8 +111,7 @@ public:
             <
                 DSMCStepSums
             >(pass),
-            motion_(motionSums<parcelType>::New(pass)),
-            changingU_(Zero)
+            motion_(motionSums<parcelType>::New(pass))
         {
             reset(0);
         }
@@ -176,14 +172,9 @@ public:
                 moments_.massSpeed += wm*mag(U);
             }
 
-            virtual void changing(const parcelType& p)
-            {
-                changingU_ = p.U();
-            }
-
             virtual void changed(const parcelType& p)
             {
-                const vector& U0 = changingU_;
+                const vector& U0 = motion_.changingU();
                 const vector& U = p.U();
                 const scalar wm = p.nParticle()*p.mass();
 
